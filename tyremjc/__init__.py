@@ -1,0 +1,13 @@
+"""tyremjc: flexible in-plane tyre models in MuJoCo, checked against the analytical ring."""
+
+from importlib import metadata as _metadata
+
+from tyremjc.params import TyreParams as TyreParams
+from tyremjc.params import from_paper_units as from_paper_units
+from tyremjc.params import load_params as load_params
+from tyremjc.reference import ring_modes as ring_modes
+
+try:
+    __version__ = _metadata.version("tyremjc")
+except _metadata.PackageNotFoundError:  # running from a source tree
+    __version__ = "0.0.0+unknown"

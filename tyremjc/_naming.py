@@ -1,0 +1,64 @@
+"""The single source of MJCF element names of generated tyres.
+
+Tests and analysis look elements up by these names (``mj_name2id``), never by index.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "CAMERA",
+    "FLOOR",
+    "RIM",
+    "RIM_GEOM",
+    "RIM_FREE_JOINT",
+    "RIM_SPIN_JOINT",
+    "RIM_VERTICAL_JOINT",
+    "element_tendon_name",
+    "node_body_name",
+    "node_geom_name",
+    "node_joint_name",
+    "string_tendon_name",
+    "tread_geom_name",
+]
+
+RIM = "rim"
+RIM_FREE_JOINT = "rim_free"
+RIM_VERTICAL_JOINT = "rim_vertical"
+RIM_SPIN_JOINT = "rim_spin"
+FLOOR = "floor"
+CAMERA = "side"
+RIM_GEOM = "rim_disc"
+
+JOINT_KINDS = ("radial", "tangential", "rotation")
+
+
+def node_body_name(i: int) -> str:
+    """Belt node body i, e.g. ``node_007``."""
+    return f"node_{i:03d}"
+
+
+def node_joint_name(i: int, kind: str) -> str:
+    """Joint of node i: kind is 'radial', 'tangential' or 'rotation', e.g. ``node_007_radial``."""
+    if kind not in JOINT_KINDS:
+        raise ValueError(f"kind must be one of {JOINT_KINDS}, got {kind!r}.")
+    return f"{node_body_name(i)}_{kind}"
+
+
+def node_geom_name(i: int) -> str:
+    """Visual/inertial geom of node i."""
+    return f"{node_body_name(i)}_geom"
+
+
+def tread_geom_name(i: int) -> str:
+    """Tread contact geom between node i and node i + 1."""
+    return f"tread_{i:03d}"
+
+
+def element_tendon_name(i: int, j: int) -> str:
+    """Tendon j (an eigenpair of the element stiffness) of element i (node i to i + 1)."""
+    return f"elem_{i:03d}_k{j}"
+
+
+def string_tendon_name(i: int) -> str:
+    """Pretension string tendon of element i."""
+    return f"string_{i:03d}"

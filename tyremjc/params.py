@@ -1,0 +1,243 @@
+"""Tyre parameters in SI units, with the paper's Table 1 as defaults.
+
+Every physical number of the project is defined once, here, in SI. Everything downstream
+(the analytical ring, the finite-element belts, the MuJoCo generator) is a pure function
+of a :class:`TyreParams` object.
+
+The paper (after Zegelaar) quotes its parameters in kg, mm and s;
+:func:`from_paper_units` converts such a table. Parameter files are JSON or TOML with the
+field names of :class:`TyreParams`; see :func:`load_params`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import tomllib
+from collections.abc import Mapping
+from typing import Any
+
+__all__ = [
+    "TyreParams",
+    "from_paper_units",
+    "load_params",
+    "params_from_dict",
+    "save_params",
+]
+
+# Fields that may be zero: an uninflated belt (no pretension, as the paper's "ring without
+# pretension" of figs. 8-9) and a belt without sidewall foundation (the rigid-rotation
+# check) are physical. Every other field must be strictly positive.
+_MAY_BE_ZERO = frozenset({"pressure", "radial_stiffness", "tangential_stiffness"})
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class TyreParams:
+    """In-plane tyre belt on an elastic sidewall foundation (SI units throughout).
+
+    Defaults are Table 1 of the paper (after Zegelaar).
+
+    Attributes:
+        elastic_modulus: Belt elastic modulus E [Pa].
+        density: Belt density rho [kg/m^3].
+        pressure: Inflation gauge pressure P0 [Pa]. Zero means an uninflated belt.
+        radius: Belt centreline radius R [m].
+        width: Belt width b [m].
+        thickness: Belt thickness d [m].
+        radial_stiffness: Radial sidewall stiffness per circumferential length k_r [N/m^2].
+        tangential_stiffness: Tangential sidewall stiffness per circumferential length
+            k_theta [N/m^2].
+    """
+
+    elastic_modulus: float = 10.4e9
+    density: float = 8100.0
+    pressure: float = 220e3
+    radius: float = 0.300
+    width: float = 0.152
+    thickness: float = 0.0031
+    radial_stiffness: float = 1.929e6
+    tangential_stiffness: float = 0.6487e6
+
+    def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise TypeError(
+                    f"{field.name} must be a real number, got {value!r} "
+                    f"({type(value).__name__})."
+                )
+            if not math.isfinite(value):
+                raise ValueError(f"{field.name} must be finite, got {value!r}.")
+            if field.name in _MAY_BE_ZERO:
+                if value < 0:
+                    raise ValueError(
+                        f"{field.name} must be in [0, inf), got {value!r}."
+                    )
+            elif value <= 0:
+                raise ValueError(f"{field.name} must be in (0, inf), got {value!r}.")
+            # Store plain floats so that JSON round trips and hashing are stable.
+            object.__setattr__(self, field.name, float(value))
+
+    # Derived quantities (never stored twice).
+
+    @property
+    def area(self) -> float:
+        """Belt cross-section area A = b d [m^2]."""
+        return self.width * self.thickness
+
+    @property
+    def second_moment(self) -> float:
+        """Second moment of area of the belt cross-section I = b d^3 / 12 [m^4]."""
+        return self.width * self.thickness**3 / 12.0
+
+    @property
+    def bending_stiffness(self) -> float:
+        """Bending stiffness D = E b d^3 / 12 [N m^2]."""
+        return self.elastic_modulus * self.second_moment
+
+    @property
+    def membrane_stiffness(self) -> float:
+        """Membrane (extensional) stiffness K = E b d [N]."""
+        return self.elastic_modulus * self.area
+
+    @property
+    def inflation_tension(self) -> float:
+        """Inflation tension force per circumferential length N = P0 b [N/m]."""
+        return self.pressure * self.width
+
+    @property
+    def belt_tension(self) -> float:
+        """Belt pretension force T = P0 R b [N] (eq. B2)."""
+        return self.pressure * self.radius * self.width
+
+    @property
+    def mass_per_length(self) -> float:
+        """Belt mass per circumferential length mu = rho b d [kg/m]."""
+        return self.density * self.area
+
+    @property
+    def circumference(self) -> float:
+        """Belt centreline circumference 2 pi R [m]."""
+        return 2.0 * math.pi * self.radius
+
+    def replace(self, **changes: float) -> TyreParams:
+        """Returns a copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, float]:
+        """Returns the fields as a plain dict in SI units."""
+        return dataclasses.asdict(self)
+
+
+_FIELDS = tuple(f.name for f in dataclasses.fields(TyreParams))
+
+# Paper units (kg, mm, s) to SI: a stress kg/(mm s^2) is 1e3 Pa, a density kg/mm^3 is
+# 1e9 kg/m^3, a length mm is 1e-3 m, a foundation stiffness kg/(mm s^2) is 1e3 N/m^2.
+_PAPER_TO_SI = {
+    "elastic_modulus": 1e3,
+    "density": 1e9,
+    "pressure": 1e3,
+    "radius": 1e-3,
+    "width": 1e-3,
+    "thickness": 1e-3,
+    "radial_stiffness": 1e3,
+    "tangential_stiffness": 1e3,
+}
+
+
+def _check_keys(values: Mapping[str, Any], source: str) -> None:
+    unknown = sorted(set(values) - set(_FIELDS))
+    if unknown:
+        raise ValueError(
+            f"unknown parameter key(s) {unknown} in {source}; valid keys are {list(_FIELDS)}."
+        )
+
+
+def params_from_dict(values: Mapping[str, Any], *, source: str = "parameters") -> TyreParams:
+    """Builds :class:`TyreParams` from a mapping in SI units.
+
+    A missing key takes its Table 1 default.
+
+    Args:
+        values: Field name to value [SI].
+        source: Where the values came from, for error messages.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        ValueError: For an unknown key or a value outside its valid range.
+        TypeError: For a value that is not a real number.
+    """
+    _check_keys(values, source)
+    return TyreParams(**dict(values))
+
+
+def from_paper_units(**values: float) -> TyreParams:
+    """Builds :class:`TyreParams` from values in the paper's kg-mm-s units.
+
+    Example: ``from_paper_units(elastic_modulus=10.4e6, radius=300)`` gives E = 10.4e9 Pa
+    and R = 0.3 m; missing fields take their (SI) defaults.
+
+    Args:
+        **values: Field name to value in kg, mm and s (stress and foundation stiffness in
+            kg/(mm s^2), density in kg/mm^3, lengths in mm).
+
+    Returns:
+        The parameters in SI.
+    """
+    _check_keys(values, "paper-unit values")
+    converted = {}
+    for key, value in values.items():
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise TypeError(f"{key} must be a real number, got {value!r}.")
+        converted[key] = value * _PAPER_TO_SI[key]
+    return TyreParams(**converted)
+
+
+def load_params(path: str | os.PathLike[str]) -> TyreParams:
+    """Reads parameters from a JSON (``.json``) or TOML (``.toml``) file in SI units.
+
+    The file holds a flat table of :class:`TyreParams` field names; a missing key takes its
+    default. A TOML file may also keep them under a ``[tyre]`` table.
+
+    Args:
+        path: File to read.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        ValueError: For an unknown suffix, unparsable content, an unknown key or a value
+            outside its range.
+        TypeError: For a value of the wrong type.
+    """
+    path = os.fspath(path)
+    suffix = os.path.splitext(path)[1].lower()
+    with open(path, "rb") as f:
+        raw = f.read()
+    try:
+        if suffix == ".json":
+            values = json.loads(raw.decode("utf-8"))
+        elif suffix == ".toml":
+            values = tomllib.loads(raw.decode("utf-8"))
+            if set(values) == {"tyre"} and isinstance(values["tyre"], dict):
+                values = values["tyre"]
+        else:
+            raise ValueError(
+                f"parameter file {path!r} must end in .json or .toml, got {suffix or 'none'!r}."
+            )
+    except (json.JSONDecodeError, tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        raise ValueError(f"cannot parse parameter file {path!r}: {e}") from e
+    if not isinstance(values, dict):
+        raise ValueError(f"parameter file {path!r} must hold a table of keys, got {values!r}.")
+    return params_from_dict(values, source=path)
+
+
+def save_params(params: TyreParams, path: str | os.PathLike[str]) -> None:
+    """Writes parameters as JSON in SI units (full precision)."""
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(params.to_dict(), f, indent=2)
+        f.write("\n")
