@@ -65,16 +65,13 @@ class TyreParams:
             value = getattr(self, field.name)
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise TypeError(
-                    f"{field.name} must be a real number, got {value!r} "
-                    f"({type(value).__name__})."
+                    f"{field.name} must be a real number, got {value!r} ({type(value).__name__})."
                 )
             if not math.isfinite(value):
                 raise ValueError(f"{field.name} must be finite, got {value!r}.")
             if field.name in _MAY_BE_ZERO:
                 if value < 0:
-                    raise ValueError(
-                        f"{field.name} must be in [0, inf), got {value!r}."
-                    )
+                    raise ValueError(f"{field.name} must be in [0, inf), got {value!r}.")
             elif value <= 0:
                 raise ValueError(f"{field.name} must be in (0, inf), got {value!r}.")
             # Store plain floats so that JSON round trips and hashing are stable.

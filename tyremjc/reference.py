@@ -356,9 +356,7 @@ def sensitivity(
             for f in factors
         ]
     )
-    return Sensitivity(
-        field=field, factors=factors, n=base.n, base_hz=base.freq_hz, freq_hz=varied
-    )
+    return Sensitivity(field=field, factors=factors, n=base.n, base_hz=base.freq_hz, freq_hz=varied)
 
 
 def static_radial_compliance(

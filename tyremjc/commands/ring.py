@@ -32,12 +32,16 @@ def run(args: argparse.Namespace) -> int:
         print_json({"params": params.to_dict(), "modes": modes.to_records()})
         return 0
     print("Analytical ring on elastic foundation (eq. 3)")
-    print(f"{'n':>4} {'radial [Hz]':>12} {'A':>8} {'B':>8}   {'tangential [Hz]':>15} {'A':>8} "
-          f"{'B':>8}")
+    print(
+        f"{'n':>4} {'radial [Hz]':>12} {'A':>8} {'B':>8}   {'tangential [Hz]':>15} {'A':>8} "
+        f"{'B':>8}"
+    )
     for i, n in enumerate(modes.n):
         f = modes.freq_hz[i]
         a = modes.radial_amplitude[i]
         b = modes.tangential_amplitude[i]
-        print(f"{n:>4} {f[0]:>12.2f} {a[0]:>8.3f} {b[0]:>8.3f}   {f[1]:>15.2f} {a[1]:>8.3f} "
-              f"{b[1]:>8.3f}")
+        print(
+            f"{n:>4} {f[0]:>12.2f} {a[0]:>8.3f} {b[0]:>8.3f}   {f[1]:>15.2f} {a[1]:>8.3f} "
+            f"{b[1]:>8.3f}"
+        )
     return 0
