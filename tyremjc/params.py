@@ -61,6 +61,7 @@ class TyreParams:
     tangential_stiffness: float = 0.6487e6
 
     def __post_init__(self) -> None:
+        """Validates every field: finite, non-negative or positive as documented."""
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
             if isinstance(value, bool) or not isinstance(value, int | float):
