@@ -1,6 +1,11 @@
 """tyremjc: flexible in-plane tyre models in MuJoCo, checked against the analytical ring."""
 
+import os as _os
 from importlib import metadata as _metadata
+
+# Off-screen rendering through EGL unless the user chose a back-end (osmesa, glfw): this must
+# happen before mujoco is first imported.
+_os.environ.setdefault("MUJOCO_GL", "egl")
 
 from tyremjc.params import TyreParams as TyreParams
 from tyremjc.params import from_paper_units as from_paper_units

@@ -20,9 +20,7 @@ The model (DESIGN.md, "The MuJoCo model"):
 * tread capsules along the belt (one per node, tangent to the belt, half a chord to each
   side, so that neighbours meet at the element midpoints), floor, light and camera.
 
-MjSpec's ``to_xml()`` writes 6 significant digits, too few for the membrane tendons (the
-rigid rotation would gain spurious stiffness); :func:`to_xml` rewrites the numbers that
-matter with full precision.
+Writing MJCF files (with full precision) is :mod:`tyremjc.mjcf_io`'s job.
 """
 
 from __future__ import annotations
@@ -30,7 +28,6 @@ from __future__ import annotations
 import dataclasses
 import enum
 import math
-import xml.etree.ElementTree as ET
 
 import mujoco
 import numpy as np
@@ -49,11 +46,10 @@ __all__ = [
     "belt_dof_indices",
     "belt_qpos_indices",
     "build_model",
+    "add_scene",
     "build_spec",
     "element_tendons",
     "max_angular_frequency_bound",
-    "scene_xml",
-    "to_xml",
 ]
 
 
@@ -188,8 +184,12 @@ class TyreModelConfig:
         contact: Whether the tread collides with the floor [-].
         foundation: Whether the sidewall springs are present [-] (False for rigid-mode
             checks).
-        damping: Stiffness-proportional damping coefficient beta, C = beta K [s]. Tendon
-            damping is explicit in MuJoCo: keep beta * omega_max well below 1.
+        damping: Stiffness-proportional damping coefficient beta, C = beta K [s], as joint
+            and tendon damping. Tendon damping is explicit in MuJoCo, so beta shortens the
+            automatic timestep; it damps the high modes, hardly the low ones.
+        sidewall_damping: Sidewall damping per circumferential length c [N s/m^2], as
+            joint damping c ds on the radial and tangential slides (implicit in MuJoCo);
+            this is what damps the low modes of a drop.
         timestep: Simulation timestep [s]; None picks half the explicit stability limit
             1 / omega_max (from a Gershgorin bound).
         integrator: MuJoCo integrator.
@@ -207,6 +207,7 @@ class TyreModelConfig:
     contact: bool = False
     foundation: bool = True
     damping: float = 0.0
+    sidewall_damping: float = 0.0
     timestep: float | None = None
     integrator: Integrator = Integrator.IMPLICITFAST
     tread: TreadParams = dataclasses.field(default_factory=TreadParams)
@@ -221,8 +222,10 @@ class TyreModelConfig:
         object.__setattr__(self, "rim", RimMount.parse(self.rim))
         object.__setattr__(self, "integrator", Integrator.parse(self.integrator))
         elements.validate_m(self.m)
-        if not (math.isfinite(self.damping) and self.damping >= 0):
-            raise ValueError(f"damping must be in [0, inf), got {self.damping!r}.")
+        for name in ("damping", "sidewall_damping"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be in [0, inf), got {value!r}.")
         if self.timestep is not None:
             _check_positive(self, "timestep")
         if self.height is not None and not math.isfinite(self.height):
@@ -290,7 +293,11 @@ def max_angular_frequency_bound(params: TyreParams, config: TyreModelConfig) -> 
 def _timestep(params: TyreParams, config: TyreModelConfig) -> float:
     if config.timestep is not None:
         return config.timestep
-    return 1.0 / max_angular_frequency_bound(params, config)
+    # Semi-implicit Euler with explicit modal damping zeta = beta omega / 2 is stable for
+    # h < (2 / omega) (sqrt(1 + zeta^2) - zeta); take half of that at omega_max.
+    omega = max_angular_frequency_bound(params, config)
+    zeta = 0.5 * config.damping * omega
+    return 0.5 * (2.0 / omega) * (math.sqrt(1.0 + zeta * zeta) - zeta)
 
 
 def _ref_height(params: TyreParams, config: TyreModelConfig) -> float:
@@ -392,7 +399,7 @@ def build_spec(
             )
             if config.foundation:
                 jnt.stiffness[0] = float(k)
-                jnt.damping[0] = beta * float(k)
+            jnt.damping[0] = beta * float(k) * config.foundation + config.sidewall_damping * ds
         if belt.has_rotation:
             body.add_joint(
                 name=names.node_joint_name(i, "rotation"),
@@ -437,11 +444,11 @@ def build_spec(
                     tendon.wrap_joint(jname, float(c))
 
     if config.scene:
-        _add_scene(spec, params, config)
+        add_scene(spec, params, config)
     return spec
 
 
-def _add_scene(spec: mujoco.MjSpec, params: TyreParams, config: TyreModelConfig) -> None:
+def add_scene(spec: mujoco.MjSpec, params: TyreParams, config: TyreModelConfig) -> None:
     """Floor, light, camera and offscreen buffer (the same as models/*/scene.xml)."""
     spec.visual.global_.offwidth = _OFFSCREEN[0]
     spec.visual.global_.offheight = _OFFSCREEN[1]
@@ -504,7 +511,7 @@ def belt_dof_indices(model: mujoco.MjModel, m: int, dofs_per_node: int) -> np.nd
 
 
 def belt_qpos_indices(model: mujoco.MjModel, m: int, dofs_per_node: int) -> np.ndarray:
-    """qpos addresses of the belt joints, shape (m * a,), node-major."""
+    """Returns the qpos addresses of the belt joints, shape (m * a,), node-major."""
     kinds = ("radial", "tangential", "rotation")[:dofs_per_node]
     return np.array(
         [
@@ -513,93 +520,3 @@ def belt_qpos_indices(model: mujoco.MjModel, m: int, dofs_per_node: int) -> np.n
             for k in kinds
         ]
     )
-
-
-# --- Full-precision XML -------------------------------------------------------------
-
-
-def _fmt(values: object) -> str:
-    arr = np.atleast_1d(np.asarray(values, dtype=float))
-    return " ".join(repr(float(v)) if v != int(v) or abs(v) >= 1e16 else str(int(v)) for v in arr)
-
-
-def to_xml(spec: mujoco.MjSpec) -> str:
-    """Writes the spec as MJCF with full-precision numbers where physics needs them.
-
-    ``MjSpec.to_xml()`` keeps about 6 significant digits. This rewrites, from the spec's own
-    double values, body positions, masses and inertias, joint axes, stiffness and damping,
-    tendon stiffness, damping and joint coefficients, and the option timestep, so that the
-    reloaded model equals the compiled spec to machine precision.
-
-    Args:
-        spec: The spec (compiled or not).
-
-    Returns:
-        The MJCF text.
-    """
-    root = ET.fromstring(spec.to_xml())
-    bodies = {b.name: b for b in spec.bodies if b.name}
-    joints = {j.name: j for j in spec.joints if j.name}
-    tendons = {t.name: t for t in spec.tendons if t.name}
-    geoms = {g.name: g for g in spec.geoms if g.name}
-
-    option = root.find("option")
-    if option is not None and "timestep" in option.attrib:
-        option.set("timestep", _fmt(spec.option.timestep))
-    for el in root.iter("body"):
-        body = bodies.get(el.get("name", ""))
-        if body is None:
-            continue
-        if "pos" in el.attrib:
-            el.set("pos", _fmt(body.pos))
-        inertial = el.find("inertial")
-        if inertial is not None:
-            inertial.set("mass", _fmt(body.mass))
-            if "diaginertia" in inertial.attrib:
-                inertial.set("diaginertia", _fmt(body.inertia))
-    for el in root.iter("joint"):
-        joint = joints.get(el.get("name", ""))
-        if joint is None or el.get("joint"):
-            continue
-        for attr in ("axis", "pos"):
-            if attr in el.attrib:
-                el.set(attr, _fmt(getattr(joint, attr)))
-        for attr in ("stiffness", "damping"):
-            if attr in el.attrib:
-                el.set(attr, _fmt(getattr(joint, attr)[0]))
-    for el in root.iter("geom"):
-        geom = geoms.get(el.get("name", ""))
-        if geom is None:
-            continue
-        if "fromto" in el.attrib:
-            el.set("fromto", _fmt(geom.fromto))
-        elif "pos" in el.attrib:
-            el.set("pos", _fmt(geom.pos))
-    tendon_root = root.find("tendon")
-    if tendon_root is not None:
-        for el in tendon_root.iter("fixed"):
-            tendon = tendons[el.get("name")]
-            for attr in ("stiffness", "damping"):
-                if attr in el.attrib:
-                    el.set(attr, _fmt(getattr(tendon, attr)[0]))
-            wraps = list(el.iter("joint"))
-            coefs = [wrap.coef for wrap in tendon.path]
-            for w, c in zip(wraps, coefs, strict=True):
-                w.set("coef", _fmt(c))
-    ET.indent(root, space="  ")
-    return ET.tostring(root, encoding="unicode") + "\n"
-
-
-def scene_xml(model_file: str = "tyre.xml") -> str:
-    """Returns a Menagerie-style scene.xml that includes ``model_file``.
-
-    The scene (floor, light, camera, rendering buffer) matches what :func:`build_spec` adds
-    with ``scene=True``; the tyre file itself is written with ``scene=False``.
-    """
-    return _SCENE_TEMPLATE.format(model_file=model_file)
-
-
-_SCENE_TEMPLATE = """<mujoco model="scene">
-  <include file="{model_file}"/>
-</mujoco>
-"""

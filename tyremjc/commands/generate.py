@@ -1,0 +1,83 @@
+"""``tyremjc generate``: write a MuJoCo tyre (MJCF) to a file or a model folder."""
+
+from __future__ import annotations
+
+import argparse
+import os
+
+from tyremjc import mjcf_io
+from tyremjc import model as tyre_model
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.commands import params_from_args
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "generate",
+        help="write a MuJoCo tyre model (MJCF)",
+        description="Generate a MuJoCo tyre: a rim and m belt bodies with tendon-emulated "
+        "belt elements and sidewall springs. -o FILE.xml writes one self-contained file; "
+        "-o DIR/ writes a model folder (tyre.xml, scene.xml, params.json).",
+    )
+    add_belt_arguments(p)
+    p.add_argument(
+        "--rim",
+        choices=("fixed", "free", "rig"),
+        default="fixed",
+        help="rim mounting (default fixed)",
+    )
+    p.add_argument("--contact", action="store_true", help="tread-floor contact on")
+    p.add_argument(
+        "--damping",
+        type=float,
+        default=0.0,
+        help="stiffness-proportional damping beta [s] (default 0)",
+    )
+    p.add_argument(
+        "--timestep",
+        type=float,
+        default=None,
+        help="timestep [s] (default: half the explicit stability limit)",
+    )
+    add_params_argument(p)
+    p.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="PATH",
+        help="output .xml file, or a folder (ending in / or existing)",
+    )
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    params = params_from_args(args)
+    config = tyre_model.TyreModelConfig(
+        belt=args.belt,
+        m=args.m,
+        rim=args.rim,
+        contact=args.contact,
+        damping=args.damping,
+        timestep=args.timestep,
+    )
+    out = args.output
+    if out.endswith(os.sep) or os.path.isdir(out):
+        mjcf_io.save_model_dir(out, params, config)
+        target = os.path.join(out, "scene.xml")
+    else:
+        if not out.endswith(".xml"):
+            raise ValueError(f"-o must be a .xml file or a folder, got {out!r}.")
+        parent = os.path.dirname(out)
+        if parent:
+            os.makedirs(parent, exist_ok=True)
+        with open(out, "w", encoding="utf-8") as f:
+            f.write(mjcf_io.to_xml(tyre_model.build_spec(params, config)))
+        target = out
+    print(
+        f"wrote {target} ({config.belt.value}, m = {config.m}, rim {config.rim.value}); "
+        f"view with: python -m mujoco.viewer --mjcf={target}"
+    )
+    return 0
