@@ -12,6 +12,7 @@ field names of :class:`TyreParams`; see :func:`load_params`.
 from __future__ import annotations
 
 import dataclasses
+import decimal
 import json
 import math
 import os
@@ -64,17 +65,19 @@ class TyreParams:
         """Validates every field: finite, non-negative or positive as documented."""
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
+            valid = "[0, inf)" if field.name in _MAY_BE_ZERO else "(0, inf)"
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise TypeError(
-                    f"{field.name} must be a real number, got {value!r} ({type(value).__name__})."
+                    f"{field.name} must be a real number in {valid}, got {value!r} "
+                    f"({type(value).__name__})."
                 )
             if not math.isfinite(value):
-                raise ValueError(f"{field.name} must be finite, got {value!r}.")
+                raise ValueError(f"{field.name} must be finite, in {valid}, got {value!r}.")
             if field.name in _MAY_BE_ZERO:
                 if value < 0:
-                    raise ValueError(f"{field.name} must be in [0, inf), got {value!r}.")
+                    raise ValueError(f"{field.name} must be in {valid}, got {value!r}.")
             elif value <= 0:
-                raise ValueError(f"{field.name} must be in (0, inf), got {value!r}.")
+                raise ValueError(f"{field.name} must be in {valid}, got {value!r}.")
             # Store plain floats so that JSON round trips and hashing are stable.
             object.__setattr__(self, field.name, float(value))
 
@@ -185,14 +188,31 @@ def from_paper_units(**values: float) -> TyreParams:
 
     Returns:
         The parameters in SI.
+
+    Raises:
+        ValueError: For an unknown key or a value outside its valid range.
+        TypeError: For a value that is not a real number.
     """
     _check_keys(values, "paper-unit values")
     converted = {}
     for key, value in values.items():
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise TypeError(f"{key} must be a real number, got {value!r}.")
-        converted[key] = value * _PAPER_TO_SI[key]
+            converted[key] = value  # TyreParams raises the TypeError, naming the range
+        else:
+            converted[key] = _scale_decimal(value, _PAPER_TO_SI[key])
     return TyreParams(**converted)
+
+
+def _scale_decimal(value: float, scale: float) -> float:
+    """Returns value * scale rounded once, from the shortest decimal forms of both.
+
+    ``3.1 * 1e-3`` in binary floating point is 0.0031000000000000003; scaling the decimal
+    strings instead gives the double nearest to 0.0031, so Table 1 in paper units converts
+    exactly to the SI defaults. Non-finite values pass through (and fail validation).
+    """
+    if not math.isfinite(value):
+        return float(value)
+    return float(decimal.Decimal(repr(float(value))) * decimal.Decimal(repr(scale)))
 
 
 def load_params(path: str | os.PathLike[str]) -> TyreParams:

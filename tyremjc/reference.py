@@ -372,7 +372,9 @@ def static_radial_compliance(
     \cos n\theta`. Each harmonic is solved statically from eq. 3 with
     :math:`\omega = 0`, :math:`-[C]\,[A, B]^T = [q_n, 0]^T`, and the radial displacement is the
     modal sum :math:`u_r(\theta) = \sum_n A_n \cos n\theta`. The terms fall as
-    :math:`n^{-4}`, so n_max = 4000 converges to about 1e-11 relative.
+    :math:`A_n \approx R^3/(\pi D n^4)`, so the truncation error is at most
+    :math:`R^3/(3\pi D\,n_{max}^3)`, largest under the load: about 4e-9 of
+    :math:`u_r(0)` for Table 1 with n_max = 4000.
 
     Args:
         params: Tyre parameters; both foundation stiffnesses must be positive.

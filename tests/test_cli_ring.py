@@ -1,0 +1,95 @@
+"""Tests of ``tyremjc ring`` (tyremjc/commands/ring.py) through ``tyremjc.cli.main``."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from tyremjc import cli
+from tyremjc.params import TyreParams
+
+# Table 1 frequencies (DESIGN.md) are quoted to 0.1 Hz; the table prints 0.01 Hz.
+_TABLE1_ATOL_HZ = 0.05
+_RECORD_KEYS = {"n", "group", "freq_hz", "radial_amplitude", "tangential_amplitude"}
+
+
+def _run(capsys, argv):
+    rc = cli.main(argv)
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_json_output(capsys):
+    rc, out, err = _run(capsys, ["ring", "--json", "--n-max", "5"])
+    assert rc == 0 and err == ""
+    doc = json.loads(out)
+    assert set(doc) == {"params", "modes"}
+    assert doc["params"] == TyreParams().to_dict()  # SI
+    modes = doc["modes"]
+    assert all(set(m) == _RECORD_KEYS for m in modes)
+    assert sorted((m["n"], m["group"]) for m in modes) == sorted(
+        (n, g) for n in range(6) for g in ("radial", "tangential")
+    )
+    by_key = {(m["n"], m["group"]): m for m in modes}
+    for n in range(6):
+        assert by_key[n, "radial"]["freq_hz"] < by_key[n, "tangential"]["freq_hz"]
+    for m in modes:
+        assert max(abs(m["radial_amplitude"]), abs(m["tangential_amplitude"])) == 1.0
+    assert by_key[1, "radial"]["freq_hz"] == pytest.approx(88.3, abs=_TABLE1_ATOL_HZ)
+    # Torsional zero mode, eq. 7: sqrt(k_theta / (rho b d)).
+    torsional = math.sqrt(0.6487e6 / (8100 * 0.152 * 0.0031)) / (2 * math.pi)
+    assert by_key[0, "radial"]["freq_hz"] == pytest.approx(torsional, rel=1e-13)
+
+
+def test_json_output_with_params_file(capsys, tmp_path):
+    path = tmp_path / "p.toml"
+    path.write_text("tangential_stiffness = 1.2974e6\n")  # twice Table 1
+    rc, out, _ = _run(capsys, ["ring", "--json", "--n-max", "0", "--params", str(path)])
+    assert rc == 0
+    doc = json.loads(out)
+    assert doc["params"]["tangential_stiffness"] == 1.2974e6
+    # Torsional frequency scales with sqrt(k_theta): sqrt(2) * 65.6 Hz.
+    torsional = math.sqrt(1.2974e6 / (8100 * 0.152 * 0.0031)) / (2 * math.pi)
+    assert doc["modes"][0]["freq_hz"] == pytest.approx(torsional, rel=1e-13)
+
+
+def test_table_output(capsys):
+    rc, out, err = _run(capsys, ["ring"])
+    assert rc == 0 and err == ""
+    lines = out.splitlines()
+    assert "radial [Hz]" in lines[1] and "tangential [Hz]" in lines[1]
+    rows = [line.split() for line in lines[2:]]
+    assert [int(r[0]) for r in rows] == list(range(11))  # default --n-max 10
+    for n, expected in [(0, 65.6), (1, 88.3), (2, 108.2), (3, 127.0), (4, 148.4)]:
+        assert float(rows[n][1]) == pytest.approx(expected, abs=_TABLE1_ATOL_HZ)
+    assert float(rows[0][4]) == pytest.approx(612.0, abs=0.5)  # breathing, "about 612 Hz"
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "match"),
+    [
+        ("bad.json", '{"colour": 1}', "colour"),
+        ("bad.toml", 'radius = "big"\n', "radius"),
+        ("bad.json", '{"width": -1}', "width"),
+        ("bad.json", "{", "cannot parse"),
+        ("missing.json", None, "missing.json"),
+    ],
+)
+def test_bad_params_file_is_one_line_error(capsys, tmp_path, name, text, match):
+    path = tmp_path / name
+    if text is not None:
+        path.write_text(text)
+    rc, out, err = _run(capsys, ["ring", "--params", str(path)])
+    assert rc == 2
+    assert out == ""
+    assert err.startswith("tyremjc ring: error:")
+    assert match in err
+    assert len(err.strip().splitlines()) == 1
+    assert "Traceback" not in err
+
+
+def test_negative_n_max_is_an_error(capsys):
+    rc, _, err = _run(capsys, ["ring", "--n-max", "-1"])
+    assert rc == 2 and "n_max must be >= 0" in err

@@ -1,0 +1,195 @@
+"""Tests of tyremjc/params.py: Table 1 defaults, unit conversion, files and validation."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import pytest
+
+from tyremjc.params import TyreParams
+from tyremjc.params import from_paper_units
+from tyremjc.params import load_params
+from tyremjc.params import params_from_dict
+from tyremjc.params import save_params
+
+# Table 1 of the paper (after Zegelaar), transcribed by hand: (paper value in kg, mm, s;
+# SI value).
+_TABLE1 = {
+    "elastic_modulus": (10.4e6, 10.4e9),  # kg/(mm s^2) -> Pa
+    "density": (8.1e-6, 8100.0),  # kg/mm^3 -> kg/m^3
+    "pressure": (220.0, 220e3),  # kg/(mm s^2) -> Pa
+    "radius": (300.0, 0.300),  # mm -> m
+    "width": (152.0, 0.152),
+    "thickness": (3.1, 0.0031),
+    "radial_stiffness": (1.929e3, 1.929e6),  # kg/(mm s^2) -> N/m^2
+    "tangential_stiffness": (648.7, 0.6487e6),
+}
+_FIELDS = tuple(f.name for f in dataclasses.fields(TyreParams))
+_MAY_BE_ZERO = ("pressure", "radial_stiffness", "tangential_stiffness")
+# Derived quantities, hand-evaluated from Table 1 (DESIGN.md): rounding of a few products.
+_DERIVED_RTOL = 1e-12
+
+
+def test_table1_covers_every_field():
+    assert set(_TABLE1) == set(_FIELDS)
+
+
+def test_defaults_are_table1_in_si(params):
+    assert params.to_dict() == {key: si for key, (_, si) in _TABLE1.items()}
+
+
+def test_from_paper_units_converts_table1_exactly(params):
+    converted = from_paper_units(**{key: paper for key, (paper, _) in _TABLE1.items()})
+    assert converted == params  # exact: no 0.0031000000000000003 from 3.1 * 1e-3
+
+
+def test_from_paper_units_partial():
+    p = from_paper_units(radius=310, pressure=250)
+    assert p.radius == 0.31 and p.pressure == 250e3
+    assert p.width == TyreParams().width
+
+
+@pytest.mark.parametrize(
+    ("prop", "expected"),
+    [
+        ("area", 0.152 * 0.0031),  # b d [m^2]
+        ("second_moment", 0.152 * 0.0031**3 / 12),  # b d^3 / 12 [m^4]
+        ("bending_stiffness", 3.9244677333333),  # D = 10.4e9 * 0.152 * 2.9791e-8 / 12 [N m^2]
+        ("membrane_stiffness", 4.90048e6),  # K = 10.4e9 * 0.152 * 0.0031 [N]
+        ("inflation_tension", 33440.0),  # N = 220e3 * 0.152 [N/m]
+        ("belt_tension", 10032.0),  # T = N R [N]
+        ("mass_per_length", 3.81672),  # mu = 8100 * 0.152 * 0.0031 [kg/m]
+        ("circumference", 0.6 * math.pi),
+    ],
+)
+def test_derived_properties(params, prop, expected):
+    assert getattr(params, prop) == pytest.approx(expected, rel=_DERIVED_RTOL)
+
+
+def test_params_are_frozen_and_replace_validates(params):
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        params.radius = 0.4  # type: ignore[misc]
+    assert params.replace(radius=0.4).radius == 0.4
+    with pytest.raises(ValueError, match=r"radius must be in \(0, inf\)"):
+        params.replace(radius=-0.4)
+
+
+def test_values_are_stored_as_floats():
+    p = TyreParams(radius=1, pressure=0)
+    assert type(p.radius) is float and type(p.pressure) is float
+
+
+@pytest.mark.parametrize("key", _MAY_BE_ZERO)
+def test_zero_allowed_where_physical(key):
+    assert getattr(TyreParams(**{key: 0.0}), key) == 0.0
+
+
+def _invalid_cases():
+    """(key, value, exception, what the message must say) for every field."""
+    cases = []
+    for key in _FIELDS:
+        valid = r"\[0, inf\)" if key in _MAY_BE_ZERO else r"\(0, inf\)"
+        cases += [
+            (key, "1.0", TypeError, valid),
+            (key, True, TypeError, valid),
+            (key, [1.0], TypeError, valid),
+            (key, None, TypeError, valid),
+            (key, -1.0, ValueError, valid),
+            (key, math.nan, ValueError, valid),
+            (key, math.inf, ValueError, valid),
+            (key, -math.inf, ValueError, valid),
+        ]
+        if key not in _MAY_BE_ZERO:
+            cases.append((key, 0.0, ValueError, valid))
+    return cases
+
+
+@pytest.mark.parametrize(("key", "value", "error", "valid"), _invalid_cases())
+def test_invalid_value_names_key_and_range(key, value, error, valid):
+    with pytest.raises(error, match=rf"^{key} must .*{valid}"):
+        TyreParams(**{key: value})
+    # The same message through the dict and paper-unit entry points.
+    with pytest.raises(error, match=rf"^{key} must .*{valid}"):
+        params_from_dict({key: value})
+    with pytest.raises(error, match=rf"^{key} must .*{valid}"):
+        from_paper_units(**{key: value})
+
+
+@pytest.mark.parametrize("entry", [params_from_dict, lambda d: from_paper_units(**d)])
+def test_unknown_key_is_named(entry):
+    with pytest.raises(ValueError, match=r"unknown parameter key\(s\) \['radus'\].*radius"):
+        entry({"radus": 0.3})
+
+
+# --- Files ----------------------------------------------------------------------------------
+
+
+def test_json_file_missing_keys_default(tmp_path):
+    path = tmp_path / "p.json"
+    path.write_text(json.dumps({"pressure": 180e3, "radius": 0.31}))
+    p = load_params(path)
+    assert p == TyreParams(pressure=180e3, radius=0.31)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["pressure = 180e3\nradius = 0.31\n", "[tyre]\npressure = 180e3\nradius = 0.31\n"],
+    ids=["flat", "tyre-table"],
+)
+def test_toml_file_missing_keys_default(tmp_path, text):
+    path = tmp_path / "p.toml"
+    path.write_text(text)
+    assert load_params(path) == TyreParams(pressure=180e3, radius=0.31)
+
+
+def test_toml_integer_values_are_accepted(tmp_path):
+    path = tmp_path / "p.toml"
+    path.write_text("pressure = 200000\n")
+    assert load_params(path).pressure == 200e3
+
+
+def test_save_load_round_trip(tmp_path):
+    p = TyreParams(elastic_modulus=1.234567890123e10, pressure=0.0, thickness=0.00311)
+    save_params(p, tmp_path / "p.json")
+    assert load_params(tmp_path / "p.json") == p
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "error", "match"),
+    [
+        ("p.json", '{"radius": 0.3, "colour": 1}', ValueError, r"unknown .*'colour'"),
+        ("p.toml", "colour = 1\n", ValueError, r"unknown .*'colour'"),
+        ("p.json", '{"radius": "0.3"}', TypeError, r"radius must .*\(0, inf\)"),
+        ("p.json", '{"radius": null}', TypeError, r"radius must .*\(0, inf\)"),
+        ("p.json", '{"pressure": [1]}', TypeError, r"pressure must .*\[0, inf\)"),
+        ("p.toml", "width = true\n", TypeError, r"width must .*\(0, inf\)"),
+        ("p.json", '{"width": 0}', ValueError, r"width must be in \(0, inf\), got 0"),
+        ("p.toml", "pressure = -1.0\n", ValueError, r"pressure must be in \[0, inf\)"),
+        ("p.toml", "density = nan\n", ValueError, r"density must be finite"),
+        ("p.toml", "density = inf\n", ValueError, r"density must be finite"),
+        ("p.json", '{"density": NaN}', ValueError, r"density must be finite"),
+        ("p.json", "[1, 2]", ValueError, r"must hold a table"),
+        ("p.json", "{radius: 0.3", ValueError, r"cannot parse parameter file"),
+        ("p.toml", "radius = = 0.3", ValueError, r"cannot parse parameter file"),
+        ("p.yaml", "radius: 0.3", ValueError, r"must end in .json or .toml"),
+    ],
+)
+def test_bad_files(tmp_path, name, text, error, match):
+    path = tmp_path / name
+    path.write_text(text)
+    with pytest.raises(error, match=match):
+        load_params(path)
+
+
+def test_unknown_key_message_names_the_file(tmp_path):
+    path = tmp_path / "p.json"
+    path.write_text('{"colour": 1}')
+    with pytest.raises(ValueError, match=r"p\.json"):
+        load_params(path)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        load_params(tmp_path / "nope.json")
