@@ -1,0 +1,386 @@
+r"""Modal analysis of a generated tyre from MuJoCo's own linearisation.
+
+Two methods, which agree to about 1e-9 on the undamped tyre:
+
+``transition``
+    ``mjd_transitionFD`` (centred differences, step ``eps``) gives the discrete map
+    :math:`x_{t+1} = A x_t` of one integrator step. The map is taken under semi-implicit
+    Euler with every force explicit (MuJoCo's Euler with ``eulerdamp`` disabled; the
+    model's own integrator is restored afterwards), whose map is known in closed form. For
+    a mode of angular frequency :math:`\omega` and modal damping :math:`c = 2\zeta\omega`
+    (stiffness-proportional damping is modal) its eigenvalues satisfy
+    :math:`|\lambda|^2 = 1 - hc` and :math:`2\,\mathrm{Re}\,\lambda = 2 - h^2\omega^2 - hc`,
+    so :math:`c = (1 - |\lambda|^2)/h` and
+    :math:`\omega^2 = (2 - 2\,\mathrm{Re}\,\lambda - hc)/h^2`, exactly. Undamped, this is
+    :math:`\lambda = e^{\pm i\theta}` with :math:`\omega = 2\sin(\theta/2)/h`
+    (:math:`\theta/h` alone errs by :math:`+(\omega h)^2/24`). (Under implicit or
+    implicitfast MuJoCo treats part of the damping implicitly, which adds an effective mass
+    :math:`hD` to the map: with :math:`\beta = 2\cdot10^{-6}` s it lowers the first beam
+    mode's apparent frequency by 0.5 %; the map used here has no such term.) For large
+    models the ``reduced`` solver uses the velocity rows of A instead of its full
+    eigenproblem: :math:`\partial v_{t+1}/\partial q_t = -h M^{-1}K`, symmetrised with
+    ``mj_fullM``'s mass; this gives the same :math:`\omega` without a 2nv x 2nv
+    non-symmetric eigensolve (undamped models only).
+
+``inverse``
+    ``mjd_inverseFD`` gives the stiffness :math:`K = \partial f/\partial q` and the mass
+    (equal to ``mj_fullM``); the generalized symmetric eigenproblem
+    :math:`K\phi = \omega^2 M\phi` (``scipy.linalg.eigh``) gives the modes.
+
+Gravity and contact are disabled during the linearisation (a resting contact adds its own
+stiffness), and restored afterwards. Mode shapes are returned in the belt's polar node
+coordinates (u_r, u_theta[, phi] per node), mass-normalised, and classified by modal number
+and group with :mod:`tyremjc.modeid`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+
+import mujoco
+import numpy as np
+import scipy.linalg
+
+from tyremjc import modeid
+from tyremjc.elements import Belt
+from tyremjc.model import RimMount
+from tyremjc.model import TyreModelConfig
+from tyremjc.model import belt_dof_indices
+from tyremjc.params import TyreParams
+
+__all__ = [
+    "Linearization",
+    "ModalMethod",
+    "ModalResult",
+    "linearize_inverse",
+    "linearize_transition",
+    "modal_analysis",
+]
+
+# Above this many DOFs the transition method uses the reduced (nv x nv) eigenproblem.
+_FULL_EIG_MAX_NV = 300
+# Relative gap below which eigenvalues are treated as one cluster (degenerate pairs).
+_CLUSTER_RTOL = 1e-7
+
+
+class ModalMethod(enum.Enum):
+    """How the linear model is obtained."""
+
+    TRANSITION = "transition"
+    INVERSE = "inverse"
+
+    @classmethod
+    def parse(cls, value: ModalMethod | str) -> ModalMethod:
+        """Returns the method for an enum member or its name."""
+        if isinstance(value, ModalMethod):
+            return value
+        try:
+            return cls(str(value).lower())
+        except ValueError:
+            raise ValueError(
+                f"method must be one of {[v.value for v in cls]}, got {value!r}."
+            ) from None
+
+
+@dataclasses.dataclass(frozen=True)
+class Linearization:
+    """A linearisation of the model about a state.
+
+    Attributes:
+        qpos: Linearisation point, shape (nq,) [m, rad].
+        timestep: Integrator timestep h of the discrete map [s].
+        transition: Discrete map A, shape (2nv, 2nv) [-], or None (inverse method).
+        stiffness: K = df/dq, shape (nv, nv) [N/m, ...], or None (transition method).
+        damping: C = df/dv, shape (nv, nv) [N s/m, ...], or None.
+        mass: Mass matrix from mj_fullM, shape (nv, nv) [kg, ...].
+    """
+
+    qpos: np.ndarray
+    timestep: float
+    transition: np.ndarray | None
+    stiffness: np.ndarray | None
+    damping: np.ndarray | None
+    mass: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class ModalResult:
+    """Modes of a linearised tyre, sorted by frequency.
+
+    Attributes:
+        method: "transition" or "inverse".
+        omega: Undamped natural angular frequencies, shape (n_modes,) [rad/s].
+        damping_ratio: Modal damping ratios, shape (n_modes,) [-] (zeros if undamped).
+        shapes: Mode shapes over the belt's polar node coordinates, node-major
+            (u_r, u_theta[, phi]), mass-normalised, shape (n_modes, a * m) [m, rad].
+        table: Modal numbers, groups and ring pairing (:class:`tyremjc.modeid.ModeTable`).
+        linearization: The linear model the modes came from.
+    """
+
+    method: str
+    omega: np.ndarray
+    damping_ratio: np.ndarray
+    shapes: np.ndarray
+    table: modeid.ModeTable
+    linearization: Linearization
+
+    @property
+    def freq_hz(self) -> np.ndarray:
+        """Natural frequencies, shape (n_modes,) [Hz]."""
+        return self.omega / (2.0 * np.pi)
+
+    def to_records(self) -> list[dict]:
+        """JSON-ready records (``modeid.ModeTable`` keys, plus ``damping_ratio``)."""
+        records = self.table.to_records()
+        for rec, zeta in zip(records, self.damping_ratio, strict=True):
+            rec["damping_ratio"] = float(zeta)
+        return records
+
+
+class _Disabled:
+    """Context manager: gravity and contact off (and optionally explicit Euler), restored."""
+
+    def __init__(self, model: mujoco.MjModel, *, explicit_euler: bool = False):
+        self.model = model
+        self.explicit_euler = explicit_euler
+
+    def __enter__(self) -> mujoco.MjModel:
+        self.saved = (self.model.opt.disableflags, self.model.opt.integrator)
+        flags = mujoco.mjtDisableBit.mjDSBL_GRAVITY | mujoco.mjtDisableBit.mjDSBL_CONTACT
+        if self.explicit_euler:
+            flags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+            self.model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+        self.model.opt.disableflags = self.saved[0] | int(flags)
+        return self.model
+
+    def __exit__(self, *exc: object) -> None:
+        self.model.opt.disableflags, self.model.opt.integrator = self.saved
+
+
+def _data_at(model: mujoco.MjModel, qpos: np.ndarray | None) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    if qpos is not None:
+        qpos = np.asarray(qpos, dtype=float)
+        if qpos.shape != (model.nq,):
+            raise ValueError(f"qpos must have shape ({model.nq},), got {qpos.shape}.")
+        data.qpos[:] = qpos
+    mujoco.mj_forward(model, data)
+    return data
+
+
+def _full_mass(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    mass = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, mass)
+    return mass
+
+
+def linearize_transition(
+    model: mujoco.MjModel, qpos: np.ndarray | None = None, *, eps: float = 1e-6
+) -> Linearization:
+    """Linearises one explicit semi-implicit Euler step with ``mjd_transitionFD``.
+
+    The step is taken with MuJoCo's Euler integrator and ``eulerdamp`` disabled (see the
+    module docstring); the model's integrator and flags are restored afterwards.
+
+    Args:
+        model: The model; gravity and contact are disabled during the call.
+        qpos: Linearisation point, shape (nq,); the reference shape (qpos0) if None.
+        eps: Finite-difference step [m, rad]; the tendons are linear, so results hardly
+            depend on it.
+
+    Returns:
+        The linearisation with ``transition`` set.
+    """
+    with _Disabled(model, explicit_euler=True):
+        data = _data_at(model, qpos)
+        nx = 2 * model.nv + model.na
+        a = np.zeros((nx, nx))
+        mujoco.mjd_transitionFD(model, data, eps, True, a, None, None, None)
+        mass = _full_mass(model, data)
+    return Linearization(
+        qpos=data.qpos.copy(),
+        timestep=float(model.opt.timestep),
+        transition=a,
+        stiffness=None,
+        damping=None,
+        mass=mass,
+    )
+
+
+def linearize_inverse(
+    model: mujoco.MjModel, qpos: np.ndarray | None = None, *, eps: float = 1e-6
+) -> Linearization:
+    """Linearises the inverse dynamics with ``mjd_inverseFD``: K = df/dq, C = df/dv, M.
+
+    Args:
+        model: The model; gravity and contact are disabled during the call.
+        qpos: Linearisation point, shape (nq,); the reference shape (qpos0) if None.
+        eps: Finite-difference step [m, rad].
+
+    Returns:
+        The linearisation with ``stiffness`` and ``damping`` set.
+    """
+    with _Disabled(model):
+        data = _data_at(model, qpos)
+        nv = model.nv
+        dfdq, dfdv, dfda = (np.zeros((nv, nv)) for _ in range(3))
+        mujoco.mjd_inverseFD(model, data, eps, False, dfdq, dfdv, dfda, None, None, None, None)
+        mass = _full_mass(model, data)
+    # mjd_inverseFD stores the transposed Jacobians (row = derivative variable); the
+    # matrices here are symmetric up to finite-difference noise.
+    return Linearization(
+        qpos=data.qpos.copy(),
+        timestep=float(model.opt.timestep),
+        transition=None,
+        stiffness=0.5 * (dfdq + dfdq.T),
+        damping=0.5 * (dfdv + dfdv.T),
+        mass=mass,
+    )
+
+
+def _real_basis(vectors: np.ndarray, mass: np.ndarray, rank: int) -> np.ndarray:
+    """A real, M-orthonormal basis (columns) of the span of complex vectors (columns)."""
+    stacked = np.concatenate([vectors.real, vectors.imag], axis=1)
+    u, s, _ = np.linalg.svd(stacked, full_matrices=False)
+    basis = u[:, :rank]
+    # M-orthonormalise.
+    gram = basis.T @ mass @ basis
+    w, v = np.linalg.eigh(gram)
+    return basis @ v / np.sqrt(w)
+
+
+def _clusters(values: np.ndarray, rtol: float) -> list[np.ndarray]:
+    """Groups sorted values into runs whose neighbours differ by < rtol (relative)."""
+    out, start = [], 0
+    scale = max(float(np.max(np.abs(values))), 1e-300)
+    for i in range(1, len(values) + 1):
+        if i == len(values) or values[i] - values[i - 1] > rtol * max(abs(values[i]), 1e-9 * scale):
+            out.append(np.arange(start, i))
+            start = i
+    return out
+
+
+def _modes_from_transition(
+    lin: Linearization, *, solver: str
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    a = lin.transition
+    nv = lin.mass.shape[0]
+    h = lin.timestep
+    if solver == "auto":
+        solver = "eig" if nv <= _FULL_EIG_MAX_NV else "reduced"
+    if solver == "reduced":
+        # Undamped semi-implicit Euler: dv'/dq = -h M^-1 K, dv'/dv = I (no damping).
+        gq = a[nv : 2 * nv, :nv] / h  # = -M^-1 K
+        gv = (a[nv : 2 * nv, nv : 2 * nv] - np.eye(nv)) / h
+        if np.abs(gv).max() * h > 1e-9:
+            raise ValueError(
+                "solver='reduced' needs an undamped model; use solver='eig' with damping."
+            )
+        stiffness = lin.mass @ (-gq)
+        stiffness = 0.5 * (stiffness + stiffness.T)
+        w2, vec = scipy.linalg.eigh(stiffness, lin.mass)
+        omega = np.sqrt(np.clip(w2, 0.0, None))
+        return omega, np.zeros_like(omega), vec.T
+    if solver != "eig":
+        raise ValueError(f"solver must be 'auto', 'eig' or 'reduced', got {solver!r}.")
+    lam, vec = scipy.linalg.eig(a[: 2 * nv, : 2 * nv])
+    # Keep one of each conjugate pair (Im >= 0), and real eigenvalues near 1 (zero modes).
+    # Explicit map of a mode: |lambda|^2 = 1 - h c, 2 Re(lambda) = 2 - h^2 w^2 - h c.
+    c = (1.0 - np.abs(lam) ** 2) / h
+    w2 = np.clip((2.0 - 2.0 * lam.real - h * c) / (h * h), 0.0, None)
+    upper = lam.imag > 1e-12
+    real_one = (np.abs(lam.imag) <= 1e-12) & (np.abs(lam - 1.0) < 1e-6)
+    omega_all = np.sqrt(w2)
+    # Zero modes (lambda = 1, a Jordan pair) appear twice; keep half of them.
+    idx_upper = np.flatnonzero(upper)
+    idx_zero = np.flatnonzero(real_one)[: max(0, nv - len(idx_upper))]
+    keep = np.concatenate([idx_upper, idx_zero])
+    if len(keep) != nv:
+        raise ValueError(
+            f"the transition matrix has {len(keep)} oscillatory eigenvalue pairs for nv = {nv}: "
+            "the model is unstable at this timestep or overdamped; lower the timestep or use "
+            "method='inverse'."
+        )
+    order = np.argsort(omega_all[keep], kind="stable")
+    keep = keep[order]
+    omega = omega_all[keep]
+    zeta = np.where(omega > 0, c[keep] / (2.0 * np.maximum(omega, 1e-300)), 0.0)
+    q_part = vec[:nv, keep]
+    shapes = np.empty((nv, nv))
+    for cluster in _clusters(omega, _CLUSTER_RTOL):
+        shapes[:, cluster] = _real_basis(q_part[:, cluster], lin.mass, len(cluster))
+    return omega, zeta, shapes.T
+
+
+def _modes_from_inverse(lin: Linearization) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    w2, vec = scipy.linalg.eigh(lin.stiffness, lin.mass)
+    omega = np.sqrt(np.clip(w2, 0.0, None))
+    # Modal damping ratios from C projected on the (mass-normalised) modes.
+    c_modal = np.sum(vec * (lin.damping @ vec), axis=0)
+    zeta = np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0)
+    return omega, zeta, vec.T
+
+
+def modal_analysis(
+    model: mujoco.MjModel,
+    params: TyreParams,
+    config: TyreModelConfig,
+    *,
+    method: ModalMethod | str = ModalMethod.TRANSITION,
+    qpos: np.ndarray | None = None,
+    eps: float = 1e-6,
+    solver: str = "auto",
+) -> ModalResult:
+    """Modal frequencies and shapes of a generated tyre on a fixed rim.
+
+    Args:
+        model: A model built by :func:`tyremjc.model.build_model` with ``config``.
+        params: The tyre parameters it was built with (for the ring pairing).
+        config: Its configuration (belt and m identify the joints).
+        method: ``transition`` (mjd_transitionFD) or ``inverse`` (mjd_inverseFD).
+        qpos: Linearisation point (e.g. the inflated state); qpos0 if None.
+        eps: Finite-difference step [m, rad].
+        solver: For ``transition``: ``eig`` (full eigenproblem of A), ``reduced`` (velocity
+            rows of A, undamped only) or ``auto`` (eig up to 300 DOFs).
+
+    Returns:
+        The modes, sorted by frequency, with classification.
+
+    Raises:
+        ValueError: If the rim is not fixed, or the linear map is unstable.
+    """
+    if config.rim is not RimMount.FIXED:
+        raise ValueError(
+            f"modal analysis needs a fixed rim (config.rim = 'fixed'), got {config.rim.value!r}."
+        )
+    method = ModalMethod.parse(method)
+    belt: Belt = config.belt
+    a = belt.dofs_per_node
+    dofs = belt_dof_indices(model, config.m, a)
+    if len(dofs) != model.nv:
+        raise ValueError(f"expected {len(dofs)} belt DOFs, the model has nv = {model.nv}.")
+    if method is ModalMethod.TRANSITION:
+        lin = linearize_transition(model, qpos, eps=eps)
+        omega, zeta, shapes = _modes_from_transition(lin, solver=solver)
+    else:
+        lin = linearize_inverse(model, qpos, eps=eps)
+        omega, zeta, shapes = _modes_from_inverse(lin)
+    # Reorder DOFs into node-major polar coordinates (identity for a fixed rim).
+    shapes = shapes[:, dofs]
+    table = modeid.identify_modes(
+        omega / (2 * np.pi),
+        shapes,
+        m=config.m,
+        dofs_per_node=a,
+        params=params,
+        mass=lin.mass[np.ix_(dofs, dofs)],
+    )
+    return ModalResult(
+        method=method.value,
+        omega=omega,
+        damping_ratio=zeta,
+        shapes=table.shapes,
+        table=table,
+        linearization=lin,
+    )
