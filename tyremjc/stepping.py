@@ -1,0 +1,167 @@
+"""Forward simulation loop shared by inflation, drops and static loading.
+
+One loop, with the checks every simulation needs: divergence detection the dm_control way
+(MuJoCo warnings counted before and after, non-finite state), an optional per-step force
+callback (the follower pressure load, the non-linear sidewall), recording every k steps, a
+stop condition, and a progress bar for long runs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from tyremjc.errors import SimulationDivergedError
+
+__all__ = ["RunResult", "check_state", "run", "warning_counts"]
+
+_ADVICE = (
+    "try a smaller timestep (TyreModelConfig.timestep), more damping "
+    "(damping, sidewall_damping), or a softer contact (TreadParams.timeconst)"
+)
+
+
+def warning_counts(data: mujoco.MjData) -> np.ndarray:
+    """MuJoCo warning counters, shape (mjNWARNING,)."""
+    return np.array([w.number for w in data.warning])
+
+
+def check_state(
+    model: mujoco.MjModel, data: mujoco.MjData, before: np.ndarray, *, what: str = "simulation"
+) -> None:
+    """Raises :class:`SimulationDivergedError` if the state is not finite or MuJoCo warned.
+
+    Args:
+        model: The model.
+        data: The data after stepping.
+        before: :func:`warning_counts` before stepping.
+        what: Name of the simulation, for the message.
+    """
+    new = warning_counts(data) - before
+    finite = (
+        np.all(np.isfinite(data.qpos))
+        and np.all(np.isfinite(data.qvel))
+        and np.all(np.isfinite(data.qacc))
+    )
+    if finite and not np.any(new > 0):
+        return
+    names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(new > 0)]
+    reason = "non-finite state" if not finite else "MuJoCo warnings"
+    raise SimulationDivergedError(
+        f"{what} diverged at t = {data.time:.6g} s ({reason}"
+        + (f": {', '.join(names)}" if names else "")
+        + f", timestep {model.opt.timestep:.3g} s); {_ADVICE}."
+    )
+
+
+@dataclasses.dataclass(frozen=True)
+class RunResult:
+    """What :func:`run` recorded.
+
+    Attributes:
+        time: Recorded times, shape (n_records,) [s].
+        records: Recorded arrays by name, each of shape (n_records, ...).
+        steps: Steps taken [-].
+        stopped: Whether the stop condition ended the run (else the duration did).
+    """
+
+    time: np.ndarray
+    records: dict[str, np.ndarray]
+    steps: int
+    stopped: bool
+
+
+def run(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    duration: float,
+    *,
+    force: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None,
+    record: Callable[[mujoco.MjModel, mujoco.MjData], dict[str, np.ndarray | float]] | None = None,
+    record_every: int = 1,
+    stop: Callable[[mujoco.MjModel, mujoco.MjData], bool] | None = None,
+    check_every: int = 200,
+    progress: bool | str = False,
+    what: str = "simulation",
+) -> RunResult:
+    """Steps the simulation for ``duration`` seconds of simulated time.
+
+    Args:
+        model: The model.
+        data: The data, stepped in place.
+        duration: Simulated time to run [s], > 0.
+        force: Called before every step; sets ``data.qfrc_applied`` (or xfrc_applied).
+        record: Called every ``record_every`` steps after stepping (and once at the start);
+            returns named values to record.
+        record_every: Recording interval [steps], >= 1.
+        stop: Called every ``check_every`` steps; True ends the run early.
+        check_every: Interval of divergence and stop checks [steps], >= 1.
+        progress: Show a progress bar (tqdm, on stderr); a string is its label.
+        what: Name of the simulation, for error messages.
+
+    Returns:
+        The recorded time series.
+
+    Raises:
+        SimulationDivergedError: If the state becomes non-finite or MuJoCo warns.
+        ValueError: For a non-positive duration or interval.
+    """
+    if not (np.isfinite(duration) and duration > 0):
+        raise ValueError(f"duration must be in (0, inf), got {duration!r}.")
+    if record_every < 1 or check_every < 1:
+        raise ValueError("record_every and check_every must be >= 1.")
+    n_steps = int(np.ceil(duration / model.opt.timestep - 1e-9))
+    before = warning_counts(data)
+    times: list[float] = []
+    rows: dict[str, list] = {}
+
+    def _record() -> None:
+        times.append(float(data.time))
+        for key, value in record(model, data).items():
+            rows.setdefault(key, []).append(np.array(value, dtype=float, copy=True))
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(
+            total=n_steps,
+            desc=progress if isinstance(progress, str) else what,
+            unit="step",
+            file=sys.stderr,
+            mininterval=0.5,
+            leave=False,
+        )
+    if record is not None:
+        _record()
+    stopped = False
+    step = 0
+    try:
+        while step < n_steps:
+            if force is not None:
+                force(model, data)
+            mujoco.mj_step(model, data)
+            step += 1
+            if record is not None and step % record_every == 0:
+                _record()
+            if step % check_every == 0 or step == n_steps:
+                check_state(model, data, before, what=what)
+                if bar is not None:
+                    bar.update(check_every if step % check_every == 0 else step % check_every)
+                if stop is not None and stop(model, data):
+                    stopped = True
+                    break
+    finally:
+        if bar is not None:
+            bar.close()
+    check_state(model, data, before, what=what)
+    return RunResult(
+        time=np.array(times),
+        records={k: np.array(v) for k, v in rows.items()},
+        steps=step,
+        stopped=stopped,
+    )
