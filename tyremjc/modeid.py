@@ -28,16 +28,16 @@ double pair once. Truss belts (2 DOF per node): rank 0 ``radial``, rank 1 ``tang
 Beam belts add a third group, ``rotation`` (fig. 5b), carried by the section-rotation DOF
 and without ring counterpart. Its frequency *falls* with n (uniform section rotation
 against the belt at n = 0, alternating rotation at n = m/2) while the other two rise, so
-with the paper's consistent mass it crosses the tangential branch (an avoided crossing:
-m = 32 near n = 8, m = 200 near n = 61) and, at small m, the breathing mode or the radial
-branch. Pure ranks would then swap groups mid-spectrum. The default grouping ``branch``
-applies the paper's definition of a modal group (section 3.4: a sequence of modes
-monotone in n): the rotation group is followed as the branch that falls with n, chosen
-as the least non-monotone path in n (see :func:`_rotation_rank`), anchored where the
-physics is unambiguous: at n = 0 the breathing mode (largest radial fraction) belongs to
-the tangential group, at n = m/2 the DOF families decouple and the radial mode is the
-one with the largest radial fraction. The remaining two ranks at each n are radial
-(lower) and tangential (higher). ``rank`` gives the pure frequency ranks instead.
+with the paper's consistent mass it crosses the tangential branch (the ranks swap from
+n = 4 at m = 32, n = 11 at m = 64, n = 60 at m = 200) and, at small m, the breathing mode
+or the radial branch. Pure ranks would then swap groups mid-spectrum. The default
+grouping ``branch`` applies the paper's definition of a modal group (section 3.4: a
+sequence of modes monotone in n): the rotation group is followed as the branch that
+falls with n, chosen as the least non-monotone path in n (see :func:`_rotation_rank`),
+anchored where the physics is unambiguous: at n = 0 the breathing mode (largest radial
+fraction) belongs to the tangential group, at n = m/2 the DOF families decouple and the
+radial mode is the one with the largest radial fraction. The remaining two ranks at each
+n are radial (lower) and tangential (higher). ``rank`` gives the pure frequency ranks instead.
 """
 
 from __future__ import annotations
