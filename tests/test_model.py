@@ -285,3 +285,87 @@ def test_params_variants_build(params):
     # An uninflated beam+string belt has no string stiffness: no string tendons.
     model = build_model(TyreParams(pressure=0.0), TyreModelConfig(belt="beamstring", m=16))
     assert model.ntendon == 3 * 16
+
+
+def _assembled(element: np.ndarray, m: int, a: int) -> np.ndarray:
+    """Independent cyclic assembly of one element matrix (node i to i + 1)."""
+    k = np.zeros((a * m, a * m))
+    for i in range(m):
+        idx = np.r_[a * i : a * i + a, a * ((i + 1) % m) : a * ((i + 1) % m) + a]
+        k[np.ix_(idx, idx)] += element
+    return k
+
+
+def test_inflated_pretension_is_exactly_represented(params):
+    m = 32
+    config = TyreModelConfig(belt="beam", m=m, pretension="inflated")
+    k_mj, _ = _mujoco_k_m(build_model(params, config), m, 3)
+    k_beam, _ = fe.assemble(params, "beam", m, mass="lumped")
+    k_pre = _assembled(elements.polar_inflated_pretension_stiffness(params, m, 3), m, 3)
+    assert _rel(k_mj, k_beam + k_pre) < _EXACT_RTOL
+
+
+def test_inflated_pretension_is_an_equilibrium_of_tension_and_pressure(params):
+    """Finite-difference gradient of the chord-tension + polygon-pressure energy is zero."""
+    m = 16
+    radius, alpha = params.radius, 2 * np.pi / m
+    tension = elements.inflated_chord_tension(params, m)
+
+    def positions(q):
+        th = alpha * np.arange(m)
+        e_r = np.stack([np.cos(th), np.sin(th)], 1)
+        e_t = np.stack([-np.sin(th), np.cos(th)], 1)
+        return (radius + q[:, :1]) * e_r + q[:, 1:2] * e_t
+
+    def energy(q):
+        p = positions(q)
+        nxt = np.roll(p, -1, axis=0)
+        chord = np.linalg.norm(nxt - p, axis=1)
+        area = 0.5 * np.sum(p[:, 0] * nxt[:, 1] - p[:, 1] * nxt[:, 0])
+        return tension * chord.sum() - params.pressure * params.width * area
+
+    q0 = np.zeros((m, 2))
+    h = 1e-7
+    grad = np.zeros((m, 2))
+    for i in range(m):
+        for d in range(2):
+            dq = np.zeros((m, 2))
+            dq[i, d] = h
+            grad[i, d] = (energy(q0 + dq) - energy(q0 - dq)) / (2 * h)
+    node_load = params.pressure * params.width * elements.chord_length(params, m)
+    assert np.abs(grad).max() < 1e-6 * node_load
+    # The Hessian of the same (constant-tension) energy is the element matrix, assembled.
+    k_pre = _assembled(elements.polar_inflated_pretension_stiffness(params, m, 2), m, 2)
+    flat = lambda q: q.reshape(m, 2)  # noqa: E731
+    for i in (0, 3):
+        for d in range(2):
+            e = np.zeros(2 * m)
+            e[2 * i + d] = 1e-5
+            col = np.zeros(2 * m)
+            for j in range(2 * m):
+                f = np.zeros(2 * m)
+                f[j] = 1e-5
+                col[j] = (
+                    energy(flat(e + f))
+                    - energy(flat(e - f))
+                    - energy(flat(-e + f))
+                    + energy(flat(-e - f))
+                ) / (4e-10)
+            np.testing.assert_allclose(col, k_pre[:, 2 * i + d], atol=1e-4 * np.abs(k_pre).max())
+
+
+def test_inflated_pretension_leaves_rigid_rotation_free(params):
+    m = 64
+    config = TyreModelConfig(belt="beam", m=m, foundation=False, pretension="inflated")
+    model = mujoco.MjModel.from_xml_string(mjcf_io.to_xml(build_spec(params, config)))
+    alpha = 1e-3
+    theta = 2 * np.pi * np.arange(m) / m
+    bending = np.zeros(3 * m)
+    bending[0::3] = params.radius * alpha * np.cos(2 * theta)
+    e_rot = _potential_energy(model, np.tile([0.0, params.radius * alpha, alpha], m))
+    assert abs(e_rot) < 1e-9 * _potential_energy(model, bending)
+
+
+def test_bad_pretension():
+    with pytest.raises(ValueError, match="pretension must be one of"):
+        TyreModelConfig(pretension="membrane")

@@ -17,6 +17,7 @@ __all__ = [
     "node_body_name",
     "node_geom_name",
     "node_joint_name",
+    "pretension_tendon_name",
     "string_tendon_name",
     "tread_geom_name",
 ]
@@ -57,6 +58,11 @@ def tread_geom_name(i: int) -> str:
 def element_tendon_name(i: int, j: int) -> str:
     """Tendon j (an eigenpair of the element stiffness) of element i (node i to i + 1)."""
     return f"elem_{i:03d}_k{j}"
+
+
+def pretension_tendon_name(i: int, j: int) -> str:
+    """Tendon j of the inflated-state pretension (tension + follower pressure) of element i."""
+    return f"pre_{i:03d}_k{j}"
 
 
 def string_tendon_name(i: int) -> str:

@@ -37,6 +37,8 @@ __all__ = [
     "chord_length",
     "element_to_polar",
     "foundation_node_stiffness",
+    "inflated_chord_tension",
+    "polar_inflated_pretension_stiffness",
     "lumped_node_mass",
     "node_spacing",
     "polar_element_mass",
@@ -242,16 +244,24 @@ def polar_element_stiffness(
     return 0.5 * (k + k.T)
 
 
-def polar_string_stiffness(params: TyreParams, m: int) -> tuple[np.ndarray, float]:
+def polar_string_stiffness(
+    params: TyreParams, m: int, dofs_per_node: int = 3
+) -> tuple[np.ndarray, float]:
     """The string element of eq. B3 as one spring on a linear combination of polar DOFs.
 
+    Args:
+        params: Tyre parameters.
+        m: Number of elements [-].
+        dofs_per_node: 3 (beam nodes) or 2 (truss nodes: a pretensioned string belt).
+
     Returns:
-        (coef, k): the string stiffness is ``k * outer(coef, coef)`` over the 6 polar DOFs
-        of the element's two beam nodes; ``coef @ q = v_j - v_i`` and k = T / l [N/m].
+        (coef, k): the string stiffness is ``k * outer(coef, coef)`` over the 2a polar
+        DOFs of the element's two nodes; ``coef @ q = v_j - v_i`` and k = T / l [N/m].
     """
     m = validate_m(m)
-    t = element_to_polar(m, 3)
-    coef = t[4] - t[1]
+    a = dofs_per_node
+    t = element_to_polar(m, a)
+    coef = t[a + 1] - t[1]
     return coef, params.belt_tension / chord_length(params, m)
 
 
@@ -288,3 +298,62 @@ def foundation_node_stiffness(params: TyreParams, belt: Belt | str, m: int) -> n
     if belt.has_rotation:
         k.append(0.0)
     return np.array(k)
+
+
+def inflated_chord_tension(params: TyreParams, m: int) -> float:
+    """Chord tension that balances the follower pressure at the reference shape [N].
+
+    A node carries the pressure P b l / 2 of each adjacent element along that element's
+    outward normal, P b l cos(pi/m) in all, radially; two chords of tension T_c pull it in
+    by 2 T_c sin(pi/m). Balance gives T_c = P b R cos(pi/m), which tends to the paper's
+    T = P R b (eq. B2) as m grows.
+    """
+    m = validate_m(m)
+    return params.pressure * params.width * params.radius * np.cos(np.pi / m)
+
+
+def polar_inflated_pretension_stiffness(
+    params: TyreParams, m: int, dofs_per_node: int
+) -> np.ndarray:
+    r"""Pretension of the inflated state: tensioned chords balanced by a follower pressure.
+
+    The alternative to the string of eq. B3, which is not rotation-invariant. Per element:
+    a chord carrying the constant tension :math:`T_c`, whose linearisation is the geometric
+    stiffness :math:`(T_c/l)(I - t t^T)` on the relative displacement :math:`p_j - p_i`
+    (t the chord direction), minus the work of the pressure on the element's share of the
+    enclosed polygon area, :math:`P b \tfrac12 (p_i \times p_j)`, whose Hessian is exact
+    because node positions :math:`p` are linear in the polar node coordinates (slides in
+    the rim frame): the follower load stiffness. With :math:`T_c` from
+    :func:`inflated_chord_tension` the first-order forces cancel at the reference shape (it
+    is an equilibrium of tension and pressure), so the linearisation of both is this matrix
+    alone, and a rigid rotation of the belt stores no energy in it (both loads turn with
+    the belt).
+
+    Args:
+        params: Tyre parameters (pressure, width, radius).
+        m: Number of elements [-].
+        dofs_per_node: 2 or 3 (the rotation DOF takes no part).
+
+    Returns:
+        The element matrix over the polar DOFs of its two nodes, (2a, 2a) [N/m].
+    """
+    m = validate_m(m)
+    a = dofs_per_node
+    alpha = 2.0 * np.pi / m
+    # Cartesian (x, z) of node DOFs: columns e_r, e_theta at each node's angle.
+    basis = []
+    for th in (0.0, alpha):
+        basis.append(np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]]))
+    t = np.zeros((4, 2 * a))
+    t[0:2, 0:2] = basis[0]
+    t[2:4, a : a + 2] = basis[1]
+    k_geo = inflated_chord_tension(params, m) / chord_length(params, m)
+    chord = np.array([np.cos(alpha) - 1.0, np.sin(alpha)])
+    chord /= np.linalg.norm(chord)
+    normal = np.eye(2) - np.outer(chord, chord)
+    h_spring = k_geo * np.block([[normal, -normal], [-normal, normal]])
+    # p_i x p_j = x_i z_j - z_i x_j, bilinear: Hessian [[0, J], [J^T, 0]], J = [[0, 1], [-1, 0]].
+    j = np.array([[0.0, 1.0], [-1.0, 0.0]])
+    h_area = 0.5 * np.block([[np.zeros((2, 2)), j], [j.T, np.zeros((2, 2))]])
+    h = t.T @ (h_spring - params.pressure * params.width * h_area) @ t
+    return 0.5 * (h + h.T)

@@ -21,6 +21,7 @@ import numpy as np
 from tyremjc import model as tyre_model
 from tyremjc.elements import Belt
 from tyremjc.model import Integrator
+from tyremjc.model import Pretension
 from tyremjc.model import RimMount
 from tyremjc.model import RimParams
 from tyremjc.model import TreadParams
@@ -141,7 +142,7 @@ def config_to_dict(config: TyreModelConfig) -> dict[str, Any]:
     out = {}
     for field in dataclasses.fields(config):
         value = getattr(config, field.name)
-        if isinstance(value, Belt | RimMount | Integrator):
+        if isinstance(value, Belt | RimMount | Integrator | Pretension):
             value = value.value
         elif dataclasses.is_dataclass(value):
             value = dataclasses.asdict(value)

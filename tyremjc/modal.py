@@ -26,6 +26,9 @@ Two methods, which agree to about 1e-9 on the undamped tyre:
     ``mjd_inverseFD`` gives the stiffness :math:`K = \partial f/\partial q` and the mass
     (equal to ``mj_fullM``); the generalized symmetric eigenproblem
     :math:`K\phi = \omega^2 M\phi` (``scipy.linalg.eigh``) gives the modes.
+    ``mjd_inverseFD`` differences forward: exact for the linear tendons, but with a
+    non-linear spring (the inflated sidewall of :func:`tyremjc.inflation.inflated_model`)
+    it errs by about f'' eps / 2; ``transition`` differences centrally.
 
 Gravity and contact are disabled during the linearisation (a resting contact adds its own
 stiffness), and restored afterwards. Mode shapes are returned in the belt's polar node

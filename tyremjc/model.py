@@ -48,7 +48,10 @@ __all__ = [
     "build_model",
     "add_scene",
     "build_spec",
+    "element_stiffness_total",
     "element_tendons",
+    "pretension_tendons",
+    "Pretension",
     "max_angular_frequency_bound",
 ]
 
@@ -70,6 +73,34 @@ class RimMount(enum.Enum):
         except ValueError:
             raise ValueError(
                 f"rim must be one of {[r.value for r in cls]}, got {value!r}."
+            ) from None
+
+
+class Pretension(enum.Enum):
+    """How the belt carries the inflation pretension (the ``--pretension`` choice).
+
+    ``string``: the paper's string element (eq. B3), stiffness T/l on the normal
+    displacements, T = P R b; not rotation-invariant (section 3.3): it stiffens the rigid
+    rotation. ``inflated``: chords under the tension that balances a follower pressure
+    load, both linearised about the inflated state
+    (:func:`tyremjc.elements.polar_inflated_pretension_stiffness`); rotation-invariant.
+    ``none``: no pretension.
+    """
+
+    STRING = "string"
+    INFLATED = "inflated"
+    NONE = "none"
+
+    @classmethod
+    def parse(cls, value: Pretension | str) -> Pretension:
+        """Returns the pretension for an enum member or its name."""
+        if isinstance(value, Pretension):
+            return value
+        try:
+            return cls(str(value).lower())
+        except ValueError:
+            raise ValueError(
+                f"pretension must be one of {[p.value for p in cls]}, got {value!r}."
             ) from None
 
 
@@ -199,6 +230,8 @@ class TyreModelConfig:
             just clear of the floor (1 mm).
         gravity: Gravitational acceleration (downward, along -z) [m/s^2].
         scene: Whether to add floor, light, camera and rendering settings.
+        pretension: How the belt carries the inflation pretension; None is ``string``
+            for the beam+string belt and ``none`` for the others.
     """
 
     belt: Belt = Belt.BEAMSTRING
@@ -215,12 +248,17 @@ class TyreModelConfig:
     height: float | None = None
     gravity: float = 9.81
     scene: bool = True
+    pretension: Pretension | None = None
 
     def __post_init__(self) -> None:
         """Normalises enum fields given as strings and validates the rest."""
         object.__setattr__(self, "belt", Belt.parse(self.belt))
         object.__setattr__(self, "rim", RimMount.parse(self.rim))
         object.__setattr__(self, "integrator", Integrator.parse(self.integrator))
+        if self.pretension is None:
+            default = Pretension.STRING if self.belt is Belt.BEAMSTRING else Pretension.NONE
+            object.__setattr__(self, "pretension", default)
+        object.__setattr__(self, "pretension", Pretension.parse(self.pretension))
         elements.validate_m(self.m)
         for name in ("damping", "sidewall_damping"):
             value = getattr(self, name)
@@ -232,8 +270,6 @@ class TyreModelConfig:
             raise ValueError(f"height must be finite, got {self.height!r}.")
         if not (math.isfinite(self.gravity) and self.gravity >= 0):
             raise ValueError(f"gravity must be in [0, inf), got {self.gravity!r}.")
-        if self.contact and self.rim is RimMount.FIXED and self.height is None:
-            pass  # a fixed rim may still touch the floor if the user lowers it
 
     def replace(self, **changes: object) -> TyreModelConfig:
         """Returns a copy with some fields changed."""
@@ -266,6 +302,41 @@ def element_tendons(
     return out
 
 
+def pretension_tendons(
+    params: TyreParams, config: TyreModelConfig, *, rtol: float = 1e-12
+) -> list[tuple[np.ndarray, float]]:
+    """Tendons of one element's pretension (the same for every element).
+
+    Returns:
+        (coefficients over the element's 2a polar DOFs, stiffness) pairs: one string
+        tendon (stiffness T/l) for ``string``, the non-zero eigenpairs of
+        :func:`tyremjc.elements.polar_inflated_pretension_stiffness` (stiffness may be
+        negative: geometric terms) for ``inflated``, none for ``none`` or zero pressure.
+    """
+    a = config.belt.dofs_per_node
+    if config.pretension is Pretension.NONE or params.pressure == 0:
+        return []
+    if config.pretension is Pretension.STRING:
+        coef, k = elements.polar_string_stiffness(params, config.m, a)
+        return [(coef, k)]
+    h = elements.polar_inflated_pretension_stiffness(params, config.m, a)
+    lam, vec = np.linalg.eigh(h)
+    keep = np.abs(lam) > rtol * np.abs(lam).max()
+    out = []
+    for value, v in zip(lam[keep], vec[:, keep].T, strict=True):
+        v = v * np.sign(v[np.argmax(np.abs(v))])
+        out.append((v, float(value)))
+    return out
+
+
+def element_stiffness_total(params: TyreParams, config: TyreModelConfig) -> np.ndarray:
+    """Element stiffness incl. pretension, polar DOFs of its two nodes, (2a, 2a) [SI]."""
+    k_e = elements.polar_element_stiffness(params, config.belt, config.m, include_string=False)
+    for coef, k in pretension_tendons(params, config):
+        k_e = k_e + k * np.outer(coef, coef)
+    return k_e
+
+
 def max_angular_frequency_bound(params: TyreParams, config: TyreModelConfig) -> float:
     """Upper bound on the highest belt natural frequency (Gershgorin) [rad/s].
 
@@ -274,7 +345,7 @@ def max_angular_frequency_bound(params: TyreParams, config: TyreModelConfig) -> 
     """
     belt, m = config.belt, config.m
     a = belt.dofs_per_node
-    k_e = elements.polar_element_stiffness(params, belt, m)
+    k_e = element_stiffness_total(params, config)
     mass = elements.lumped_node_mass(params, belt, m)
     found = elements.foundation_node_stiffness(params, belt, m) if config.foundation else 0
     # Row of node k: its block as second node of element k-1, first node of element k.
@@ -426,18 +497,23 @@ def build_spec(
     # Element tendons: element i joins node i and node i + 1 (mod m).
     kinds = ("radial", "tangential", "rotation")[:a]
     tendons = element_tendons(params, belt, m)
-    if belt is Belt.BEAMSTRING:
-        coef_s, k_s = elements.polar_string_stiffness(params, m)
+    pretension = pretension_tendons(params, config)
     for i in range(m):
         joints = [names.node_joint_name(i, k) for k in kinds]
         joints += [names.node_joint_name((i + 1) % m, k) for k in kinds]
         pieces = [(names.element_tendon_name(i, j), v, k) for j, (v, k) in enumerate(tendons)]
-        if belt is Belt.BEAMSTRING and k_s > 0:
-            pieces.append((names.string_tendon_name(i), coef_s, k_s))
+        if config.pretension is Pretension.STRING:
+            pieces += [(names.string_tendon_name(i), v, k) for v, k in pretension]
+        else:
+            pieces += [
+                (names.pretension_tendon_name(i, j), v, k) for j, (v, k) in enumerate(pretension)
+            ]
         for name, coef, k in pieces:
             tendon = spec.add_tendon(name=name)
             tendon.stiffness[0] = k
-            tendon.damping[0] = beta * k
+            # Damping only on stiffness that is positive (the geometric terms of the
+            # inflated pretension can be negative).
+            tendon.damping[0] = beta * max(k, 0.0)
             tendon.springlength[:] = [0.0, 0.0]
             for jname, c in zip(joints, coef, strict=True):
                 if c != 0.0:

@@ -1,0 +1,87 @@
+"""``tyremjc inflate``: dynamic inflation with the string sidewall; equilibrium and k_r."""
+
+from __future__ import annotations
+
+import argparse
+
+from tyremjc import inflation
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.commands import params_from_args
+from tyremjc.commands import print_json
+from tyremjc.sidewall import SidewallGeometry
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "inflate",
+        help="dynamic inflation with the non-linear string sidewall",
+        description="Inflate the deflated tyre (15 in wheel, L0 = 109.5 mm, ls = 122 mm by "
+        "default) with a pressure step in MuJoCo, find the equilibrium, and report the "
+        "pressure-dependent radial sidewall stiffness (paper section 5).",
+    )
+    p.add_argument(
+        "--pressure-kpa", type=float, default=220.0, help="inflation pressure [kPa] (default 220)"
+    )
+    add_belt_arguments(p)
+    add_params_argument(p)
+    p.add_argument("--rim-radius", type=float, default=0.1905, help="rim radius [m]")
+    p.add_argument(
+        "--deflated-distance",
+        type=float,
+        default=0.1095,
+        help="deflated belt-to-rim distance L0 [m]",
+    )
+    p.add_argument(
+        "--string-length", type=float, default=0.122, help="sidewall string arc length ls [m]"
+    )
+    p.add_argument("--sidewalls", type=int, default=2, help="number of sidewalls (default 2)")
+    p.add_argument("--max-time", type=float, default=0.05, help="simulated time limit [s]")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    if not args.pressure_kpa > 0:
+        raise ValueError(f"--pressure-kpa must be > 0, got {args.pressure_kpa!r}.")
+    params = params_from_args(args)
+    geometry = SidewallGeometry(
+        rim_radius=args.rim_radius,
+        deflated_distance=args.deflated_distance,
+        string_length=args.string_length,
+        n_sidewalls=args.sidewalls,
+    )
+    if args.params is None:
+        params = params.replace(radius=geometry.belt_radius)
+    options = inflation.InflationOptions(
+        geometry=geometry, belt=args.belt, m=args.m, max_time=args.max_time
+    )
+    result = inflation.inflate(params, args.pressure_kpa * 1e3, options, progress=not args.json)
+    out = result.to_dict()
+    out["n_sidewalls"] = geometry.n_sidewalls
+    out["table1_radial_stiffness"] = 1.929e6
+    if args.json:
+        print_json(out)
+        return 0
+    print(
+        f"Inflation to {args.pressure_kpa:g} kPa ({args.belt}, m = {args.m}, "
+        f"{geometry.n_sidewalls} sidewalls)"
+    )
+    print(
+        f"  equilibrium distance L   {result.equilibrium_distance_m * 1e3:10.4f} mm "
+        f"(L0 = {geometry.deflated_distance * 1e3:g} mm, "
+        f"deflection {result.radial_deflection_m * 1e3:+.4f} mm)"
+    )
+    print(f"  sidewall force n_s F     {result.sidewall_force_per_length:10.1f} N/m")
+    print(
+        f"  radial stiffness (exact) {result.radial_stiffness:10.4e} N/m^2 "
+        f"({result.radial_stiffness / 1.929e6:.3f} x Table 1)"
+    )
+    print(f"  radial stiffness (fit)   {result.radial_stiffness_fit:10.4e} N/m^2")
+    print(
+        f"  settled after            {result.settle_time_s * 1e3:10.3f} ms simulated, "
+        f"{result.wall_time_s:.2f} s wall, {result.steps} steps"
+    )
+    return 0
