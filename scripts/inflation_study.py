@@ -47,10 +47,11 @@ N_RADIAL = 11  # radial modes n = 0..10
 def _radial_hz(model, params, config, qpos=None) -> np.ndarray:
     result = modal.modal_analysis(model, params, config, qpos=qpos, method="transition")
     _, freq = result.table.by_group("radial")
-    return freq[:N_RADIAL]
+    return freq[: min(N_RADIAL, config.m // 2 + 1)]
 
 
 def study(m: int) -> dict:
+    n_radial = min(N_RADIAL, m // 2 + 1)
     params = TyreParams()
     options = inflation.InflationOptions(m=m)
     results = inflation.pressure_sweep(params, PRESSURES, options)
@@ -66,14 +67,14 @@ def study(m: int) -> dict:
         model, cfg, qpos = inflation.inflated_model(params, r, options)
         p_kr = p_fixed.replace(radial_stiffness=r.radial_stiffness)
         pre_kr.append(_radial_hz(model, p_kr, cfg, qpos))
-        ring_pre.append(reference.ring_modes(p_fixed, N_RADIAL - 1).freq_hz[:, 0])
-        ring_kr.append(reference.ring_modes(p_kr, N_RADIAL - 1).freq_hz[:, 0])
+        ring_pre.append(reference.ring_modes(p_fixed, n_radial - 1).freq_hz[:, 0])
+        ring_kr.append(reference.ring_modes(p_kr, n_radial - 1).freq_hz[:, 0])
     out["radial_hz_pretension_only"] = np.array(pre_only).tolist()
     out["radial_hz_pretension_and_kr"] = np.array(pre_kr).tolist()
     out["ring_hz_pretension_only"] = np.array(ring_pre).tolist()
     out["ring_hz_pretension_and_kr"] = np.array(ring_kr).tolist()
     # Pretension options at 220 kPa.
-    ring = reference.ring_modes(params, N_RADIAL - 1).freq_hz[:, 0]
+    ring = reference.ring_modes(params, n_radial - 1).freq_hz[:, 0]
     out["ring_radial_hz"] = ring.tolist()
     for pre in ("string", "inflated"):
         config = TyreModelConfig(belt="beamstring", m=m, pretension=pre, scene=False)
@@ -137,7 +138,7 @@ def _plots(data: dict, out_dir: str, dpi: int) -> list[str]:
     # Fig. 12b.
     fig = Figure(figsize=(9.6, 4.0), layout="constrained")
     axes = fig.subplots(1, 2, sharey=True)
-    n = np.arange(N_RADIAL)
+    n = np.arange(len(data["ring_radial_hz"]))
     base = int(np.argmin(np.abs(pressures - 220e3)))
     for ax, key, ring_key, title in (
         (axes[0], "radial_hz_pretension_only", "ring_hz_pretension_only", "(a) pretension only"),
