@@ -232,6 +232,9 @@ class TyreModelConfig:
         scene: Whether to add floor, light, camera and rendering settings.
         pretension: How the belt carries the inflation pretension; None is ``string``
             for the beam+string belt and ``none`` for the others.
+        formulation: ``exact`` (the lumped FE twin, stiffness explicit) or a faster
+            formulation of :mod:`tyremjc.formulations`, which rewrites the built spec and
+            sets its own automatic timestep.
     """
 
     belt: Belt = Belt.BEAMSTRING
@@ -249,6 +252,7 @@ class TyreModelConfig:
     gravity: float = 9.81
     scene: bool = True
     pretension: Pretension | None = None
+    formulation: str = "exact"
 
     def __post_init__(self) -> None:
         """Normalises enum fields given as strings and validates the rest."""
@@ -259,6 +263,10 @@ class TyreModelConfig:
             default = Pretension.STRING if self.belt is Belt.BEAMSTRING else Pretension.NONE
             object.__setattr__(self, "pretension", default)
         object.__setattr__(self, "pretension", Pretension.parse(self.pretension))
+        if self.formulation != "exact":
+            from tyremjc import formulations
+
+            object.__setattr__(self, "formulation", formulations.parse(self.formulation))
         elements.validate_m(self.m)
         for name in ("damping", "sidewall_damping"):
             value = getattr(self, name)
@@ -364,6 +372,10 @@ def max_angular_frequency_bound(params: TyreParams, config: TyreModelConfig) -> 
 def _timestep(params: TyreParams, config: TyreModelConfig) -> float:
     if config.timestep is not None:
         return config.timestep
+    if config.formulation != "exact":
+        from tyremjc import formulations
+
+        return formulations.timestep(params, config)
     # Semi-implicit Euler with explicit modal damping zeta = beta omega / 2 is stable for
     # h < (2 / omega) (sqrt(1 + zeta^2) - zeta); take half of that at omega_max.
     omega = max_angular_frequency_bound(params, config)
@@ -519,6 +531,10 @@ def build_spec(
                 if c != 0.0:
                     tendon.wrap_joint(jname, float(c))
 
+    if config.formulation != "exact":
+        from tyremjc import formulations
+
+        formulations.apply(spec, params, config)
     if config.scene:
         add_scene(spec, params, config)
     return spec
