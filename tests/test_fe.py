@@ -100,6 +100,16 @@ def test_solvers_agree_with_dense(belt, mass, solver):
     )
 
 
+@pytest.mark.parametrize("solver", ["dense", "sparse", "banded", "bloch"])
+def test_frequencies_only_equal_solve_modes(solver):
+    m, n_modes = 24, (30 if solver == "sparse" else None)
+    args = {"mass": "lumped", "solver": solver, "n_modes": n_modes}
+    ref = fe.solve_modes(P, "beamstring", m, **args).freq_hz
+    freq = fe.frequencies_hz(P, "beamstring", m, **args)
+    np.testing.assert_allclose(freq, ref, rtol=_EIG_RTOL)
+    assert freq.shape == ((30,) if n_modes else (3 * m,))
+
+
 def test_banded_ordering_makes_the_ring_banded():
     m, a = 16, 3
     order = fe.interleaved_node_order(m)

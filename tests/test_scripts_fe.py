@@ -69,3 +69,26 @@ def test_fe_figures_script(tmp_path, capsys):
     # Fig. 7b: coarser truss stiffer than the reference, ratios >= 1 (up to round-off).
     r16 = np.array(data["fig7"]["ratio_to_ref"]["radial"]["16"])
     assert r16.size == 9 and np.all(r16 > 0.999) and r16[-1] > 1.2
+
+
+def test_bench_fe_updates_only_its_section(tmp_path, capsys):
+    bench = _load_script("bench")
+    md = tmp_path / "BENCHMARKS.md"
+    md.write_text(
+        "# Benchmarks\n\n<!-- bench:fe:begin -->\nold table\n<!-- bench:fe:end -->\n\n"
+        "## MuJoCo simulation\n\nkept\n"
+    )
+    out = tmp_path / "fe.json"
+    argv = ["fe", "--m", "8,16", "--min-time", "0", "--max-repeat", "1"]
+    assert bench.main([*argv, "--write", str(md), "--json", str(out)]) == 0
+    capsys.readouterr()
+    text = md.read_text()
+    assert "old table" not in text and text.endswith("## MuJoCo simulation\n\nkept\n")
+    assert text.count("<!-- bench:fe:begin -->") == 1
+    assert "### lumped mass" in text and "### consistent mass" in text
+    result = json.loads(out.read_text())
+    lumped, consistent = result["tables"]
+    assert [r["m"] for r in lumped["rows"]] == [8, 16]
+    assert "banded" in lumped["solvers"] and "banded" not in consistent["solvers"]
+    assert all(r[s] > 0 for r in lumped["rows"] for s in lumped["solvers"])
+    assert result["machine"]["nproc"] >= 1 and result["machine"]["scipy"]

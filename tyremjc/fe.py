@@ -53,6 +53,7 @@ __all__ = [
     "assemble_cartesian",
     "bloch_matrices",
     "bloch_spectrum",
+    "frequencies_hz",
     "interleaved_node_order",
     "mass_matrix",
     "solve_modes",
@@ -507,7 +508,9 @@ def _check_n_modes(n_modes: int | None, size: int, solver: Solver) -> int:
     return int(n_modes)
 
 
-def _solve_banded(k: scipy.sparse.csr_matrix, m_diag: np.ndarray, m: int, a: int, count: int):
+def _solve_banded(
+    k: scipy.sparse.csr_matrix, m_diag: np.ndarray, m: int, a: int, count: int, vectors: bool
+) -> tuple[np.ndarray, np.ndarray | None]:
     perm = (interleaved_node_order(m)[:, None] * a + np.arange(a)).ravel()
     scale = 1.0 / np.sqrt(m_diag[perm])
     kp = k[perm][:, perm].tocoo()
@@ -517,13 +520,111 @@ def _solve_banded(k: scipy.sparse.csr_matrix, m_diag: np.ndarray, m: int, a: int
     u = int(np.max(col - row))
     band = np.zeros((u + 1, a * m))
     band[u + row - col, col] = vals
-    if count == a * m:
-        lam, y = scipy.linalg.eig_banded(band, lower=False)
-    else:
-        lam, y = scipy.linalg.eig_banded(band, lower=False, select="i", select_range=(0, count - 1))
+    select = {} if count == a * m else {"select": "i", "select_range": (0, count - 1)}
+    if not vectors:
+        return scipy.linalg.eig_banded(band, lower=False, eigvals_only=True, **select), None
+    lam, y = scipy.linalg.eig_banded(band, lower=False, **select)
     x = np.empty_like(y)
     x[perm] = y * scale[:, None]
     return lam, x
+
+
+def _prepare(
+    params: TyreParams,
+    belt: Belt | str,
+    m: int,
+    mass: Mass | str,
+    solver: Solver | str,
+    n_modes: int | None,
+) -> tuple[Belt, Mass, Solver, int, int]:
+    _check_params(params)
+    belt = Belt.parse(belt)
+    mass = Mass.parse(mass)
+    solver = Solver.parse(solver)
+    m = elements.validate_m(m)
+    count = _check_n_modes(n_modes, belt.dofs_per_node * m, solver)
+    if solver is Solver.BANDED and mass is not Mass.LUMPED:
+        raise ValueError(
+            "solver 'banded' needs mass='lumped' (it scales by M^-1/2 of a diagonal mass); "
+            "use 'dense', 'sparse' or 'bloch' for the consistent mass."
+        )
+    return belt, mass, solver, m, count
+
+
+def _eigen(
+    params: TyreParams,
+    belt: Belt,
+    m: int,
+    mass: Mass,
+    solver: Solver,
+    count: int,
+    vectors: bool,
+) -> tuple[np.ndarray, np.ndarray | None, scipy.sparse.csr_matrix]:
+    """(freq_hz (count,), shapes (count, a m) or None, sparse M) of the lowest modes."""
+    a = belt.dofs_per_node
+    size = a * m
+    if solver is Solver.BLOCH:
+        m_mat = mass_matrix(params, belt, m, mass=mass, sparse=True)
+        spectrum = bloch_spectrum(params, belt, m, mass=mass)
+        if not vectors:
+            return spectrum.sorted_modes()[0][:count], None, m_mat
+        freq, _, shapes = spectrum.real_shapes()
+        return freq[:count], shapes[:count], m_mat
+    k_mat, m_mat = assemble(params, belt, m, mass=mass, sparse=True)
+    if solver is Solver.DENSE:
+        subset = None if count == size else (0, count - 1)
+        out = scipy.linalg.eigh(
+            k_mat.toarray(), m_mat.toarray(), subset_by_index=subset, eigvals_only=not vectors
+        )
+        lam, vec = out if vectors else (out, None)
+    elif solver is Solver.SPARSE:
+        out = scipy.sparse.linalg.eigsh(
+            k_mat.tocsc(),
+            k=count,
+            M=m_mat.tocsc(),
+            sigma=_SPARSE_SIGMA,
+            which="LM",
+            return_eigenvectors=vectors,
+        )
+        lam, vec = out if vectors else (out, None)
+        order = np.argsort(lam)
+        lam = lam[order]
+        if vec is not None:
+            vec = vec[:, order]
+            vec = vec / np.sqrt(np.einsum("ij,ij->j", vec, m_mat @ vec))
+    else:
+        lam, vec = _solve_banded(k_mat, m_mat.diagonal(), m, a, count, vectors)
+    freq = np.sqrt(np.clip(lam, 0.0, None)) / (2.0 * np.pi)
+    return freq, (None if vec is None else vec.T), m_mat
+
+
+def frequencies_hz(
+    params: TyreParams,
+    belt: Belt | str,
+    m: int,
+    *,
+    mass: Mass | str = Mass.CONSISTENT,
+    solver: Solver | str = Solver.DENSE,
+    n_modes: int | None = None,
+) -> np.ndarray:
+    """Natural frequencies only (no shapes, no identification), ascending.
+
+    The same solvers and arguments as :func:`solve_modes`; cheaper where the solver can
+    skip the eigenvectors (banded O(N b^2) instead of O(N^3), bloch O(m a^3)).
+
+    Args:
+        params: Tyre parameters.
+        belt: 'truss', 'beam' or 'beamstring'.
+        m: Number of elements [-], even, >= 8.
+        mass: 'consistent' or 'lumped'.
+        solver: 'dense', 'sparse', 'banded' (lumped mass only) or 'bloch'.
+        n_modes: Number of lowest modes [-]; None for all (required for 'sparse').
+
+    Returns:
+        Frequencies, shape (n_modes or a m,) [Hz].
+    """
+    belt, mass, solver, m, count = _prepare(params, belt, m, mass, solver, n_modes)
+    return _eigen(params, belt, m, mass, solver, count, vectors=False)[0]
 
 
 def solve_modes(
@@ -559,47 +660,14 @@ def solve_modes(
         ValueError: For an unknown belt, mass or solver, an odd m or m < 8, n_modes out
             of range, or 'banded' with consistent mass.
     """
-    _check_params(params)
-    belt = Belt.parse(belt)
-    mass = Mass.parse(mass)
-    solver = Solver.parse(solver)
+    belt, mass, solver, m, count = _prepare(params, belt, m, mass, solver, n_modes)
     grouping = modeid.Grouping.parse(grouping)
-    m = elements.validate_m(m)
-    a = belt.dofs_per_node
-    size = a * m
-    count = _check_n_modes(n_modes, size, solver)
-    if solver is Solver.BANDED and mass is not Mass.LUMPED:
-        raise ValueError(
-            "solver 'banded' needs mass='lumped' (it scales by M^-1/2 of a diagonal mass); "
-            "use 'dense', 'sparse' or 'bloch' for the consistent mass."
-        )
-
-    if solver is Solver.BLOCH:
-        freq, _, shapes = bloch_spectrum(params, belt, m, mass=mass).real_shapes()
-        freq, shapes = freq[:count], shapes[:count]
-        m_mat = mass_matrix(params, belt, m, mass=mass, sparse=True)
-    else:
-        k_mat, m_mat = assemble(params, belt, m, mass=mass, sparse=True)
-        if solver is Solver.DENSE:
-            subset = None if count == size else (0, count - 1)
-            lam, vec = scipy.linalg.eigh(k_mat.toarray(), m_mat.toarray(), subset_by_index=subset)
-        elif solver is Solver.SPARSE:
-            lam, vec = scipy.sparse.linalg.eigsh(
-                k_mat.tocsc(), k=count, M=m_mat.tocsc(), sigma=_SPARSE_SIGMA, which="LM"
-            )
-            order = np.argsort(lam)
-            lam, vec = lam[order], vec[:, order]
-            norms = np.sqrt(np.einsum("ij,ij->j", vec, m_mat @ vec))
-            vec = vec / norms
-        else:
-            lam, vec = _solve_banded(k_mat, m_mat.diagonal(), m, a, count)
-        freq = np.sqrt(np.clip(lam, 0.0, None)) / (2.0 * np.pi)
-        shapes = vec.T
+    freq, shapes, m_mat = _eigen(params, belt, m, mass, solver, count, vectors=True)
     table = modeid.identify_modes(
         freq,
         shapes,
         m=m,
-        dofs_per_node=a,
+        dofs_per_node=belt.dofs_per_node,
         params=params,
         mass=m_mat,
         cluster_rtol=cluster_rtol,
