@@ -278,3 +278,29 @@ def test_discretisation_stiffens_as_n_approaches_half_m(belt):
     else:  # tangential more affected (fig. 9b): 1.200 vs 1.047 at m = 32
         assert worst[32, "tangential"] > 1.15
         assert worst[32, "radial"] < 1.06
+
+
+def test_n1_translation_is_above_the_ring_by_its_pretension_term(m200):
+    # n = 1 radial is (nearly) the rigid translation of the belt on the sidewall springs,
+    # w^2 = (k_r + k_theta) / (2 mu) in every FE belt. The ring's eq. 3 with A = -B gives
+    # w^2 = (k_r + k_theta - 2 N / R) / (2 mu): its pretension terms soften a rigid
+    # motion. Expected ratio sqrt((k_r + k_t) / (k_r + k_t - 2N/R)) = 1.0463; measured
+    # 1.0464 for all three belts (the string does not resist translation).
+    k_sum = P.radial_stiffness + P.tangential_stiffness
+    expected = np.sqrt(k_sum / (k_sum - 2 * P.inflation_tension / P.radius))
+    for belt in BELTS:
+        np.testing.assert_allclose(m200[belt]["radial"][1], expected, rtol=5e-4)
+
+
+def test_lumped_mass_matches_consistent_for_radial_modes():
+    # The MuJoCo model's lumped mass vs the paper's consistent mass (beam+string, m = 64):
+    # radial group within 0.1 % for n <= 10 (measured <= 0.10 %); the tangential group
+    # comes out lower (the consistent mass gives upper bounds, the lumped one need not):
+    # -7.5 % at n = 10, growing with n.
+    cons = fe.solve_modes(P, "beamstring", 64, solver="bloch").table
+    lump = fe.solve_modes(P, "beamstring", 64, mass="lumped", solver="bloch").table
+    rad = lump.by_group("radial")[1][:11] / cons.by_group("radial")[1][:11]
+    tan = lump.by_group("tangential")[1][:11] / cons.by_group("tangential")[1][:11]
+    assert np.all(np.abs(rad - 1) < 1.1e-3)
+    np.testing.assert_allclose(tan[10], 0.925, atol=0.002)
+    assert np.all(np.diff(tan) < 0)
