@@ -156,11 +156,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=64,
         help="number of belt elements, even, >= 8 (default 64)",
     )
+    known = sorted(set(_METHODS) | set(AUTOLOAD_MODULES))
+    planned = [name for name in PLANNED_METHODS if name not in known]
     p.add_argument(
         "--method",
         default="fe",
-        help=f"how the modes are computed: {', '.join(available_methods())} (default fe); "
-        f"planned: {', '.join(PLANNED_METHODS)}",
+        help=f"how the modes are computed: {', '.join(known)} (default fe)"
+        + (f"; planned: {', '.join(planned)}" if planned else ""),
     )
     p.add_argument(
         "--mass",
