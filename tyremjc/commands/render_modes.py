@@ -1,0 +1,227 @@
+"""``tyremjc render-modes``: animations of a tyre's natural modes, as MP4, GIF or PNG.
+
+The modes of the MuJoCo tyre on a fixed rim (:func:`tyremjc.modal.modal_analysis`) are
+animated as ``q = q0 + A sin(2 pi t / T) phi_k``: the amplitude ``A`` is exaggerated
+(``--amplitude``, a fraction of the belt radius R, for the largest belt displacement) and the
+time slowed (``--period`` seconds of video per cycle, whatever the frequency); both are
+written on the frames (:mod:`tyremjc.render`).
+
+``--modes`` selects modes by comma-separated items: ``k`` (1-based index in frequency
+order), ``a-b`` (inclusive range), or ``n<N><g>`` for the lowest mode of modal number N in
+group g (``r`` radial, ``t`` tangential, ``rot`` rotation), e.g. ``1-6``, ``2,3,7``,
+``n2r,n3r``. Several modes are tiled into a grid (``--layout grid``, ``--width`` and
+``--height`` are then the tile size) or played one after the other (``--layout sequence``).
+
+The output defaults to ``renders/modes/<belt>_m<M>_modes<SPEC>_<W>x<H>.<ext>``; ``-o`` names
+a file (its suffix, .mp4, .gif or .png, picks the format; .png is a still at the largest
+displacement) or a folder. A JSON file with the inputs and the rendered modes is written
+next to it. Exit status 4 means no OpenGL context could be made (see ``MUJOCO_GL``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import sys
+
+import numpy as np
+
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.commands import params_from_args
+
+DEFAULT_DIR = pathlib.Path("renders") / "modes"
+_FORMATS = ("mp4", "gif", "png")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "render-modes",
+        help="render animations of the tyre's natural modes (MP4, GIF or PNG)",
+        description="Animate natural modes of the MuJoCo tyre on a fixed rim: "
+        "q = q0 + A sin(2 pi t / T) phi_k, with an exaggerated amplitude A (--amplitude, "
+        "times R) and a slowed visual period T (--period), both written on the frames. "
+        "Several modes are tiled (--layout grid; --width/--height are the tile size) or "
+        "played in turn (--layout sequence). Exit status 4: no OpenGL context (MUJOCO_GL).",
+        epilog="Mode selection: k (1-based, by frequency), a-b, or n<N><g> with g = r, t or "
+        "rot (e.g. 1-6, 2,3,7, n2r,n3r). Backend: MUJOCO_GL=egl (default), osmesa or glfw.",
+    )
+    add_params_argument(p)
+    add_belt_arguments(p)
+    p.add_argument("--modes", default="1-6", metavar="SPEC", help="modes to render (default 1-6)")
+    p.add_argument(
+        "--method",
+        choices=("transition", "inverse"),
+        default="transition",
+        help="modal analysis: mjd_transitionFD or mjd_inverseFD (default transition)",
+    )
+    p.add_argument("--width", type=int, default=640, help="frame (tile) width [px] (default 640)")
+    p.add_argument("--height", type=int, default=480, help="frame (tile) height [px] (default 480)")
+    p.add_argument(
+        "--fps", type=float, default=None, help="frame rate [1/s] (default 30; 20 for GIF)"
+    )
+    p.add_argument(
+        "--duration",
+        type=float,
+        default=2.0,
+        help="video length per mode [s] (default 2)",
+    )
+    p.add_argument(
+        "--period",
+        type=float,
+        default=1.0,
+        help="visual period: seconds of video per oscillation cycle (default 1)",
+    )
+    p.add_argument(
+        "--amplitude",
+        type=float,
+        default=0.05,
+        help="largest belt displacement as a fraction of the radius R (default 0.05)",
+    )
+    p.add_argument(
+        "--layout",
+        choices=("grid", "sequence"),
+        default="grid",
+        help="several modes: tiled (default) or one after the other",
+    )
+    p.add_argument("--columns", type=int, default=None, help="grid columns (default ceil(sqrt(N)))")
+    p.add_argument(
+        "--format",
+        choices=_FORMATS,
+        default="mp4",
+        help="format when -o is not given or is a folder (default mp4)",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="PATH",
+        default=None,
+        help=f"output file (.mp4, .gif, .png) or folder (default {DEFAULT_DIR}/<name>)",
+    )
+    p.set_defaults(run=run)
+
+
+def _output_path(args: argparse.Namespace, name_for: object) -> pathlib.Path:
+    """Resolves -o: a file with a known suffix, or a folder for the default name."""
+    out = args.output
+    if out is not None and not (out.endswith(("/", os.sep)) or os.path.isdir(out)):
+        path = pathlib.Path(out)
+        ext = path.suffix.lower().lstrip(".")
+        if ext not in _FORMATS:
+            raise ValueError(f"-o must end in .mp4, .gif or .png (or be a folder), got {out!r}.")
+        return path
+    folder = pathlib.Path(out) if out is not None else DEFAULT_DIR
+    return folder / name_for(args.format)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    from tyremjc import render
+    from tyremjc.modal import modal_analysis
+    from tyremjc.model import TyreModelConfig
+    from tyremjc.model import build_model
+
+    params = params_from_args(args)
+    config = TyreModelConfig(belt=args.belt, m=args.m)
+
+    def name_for(ext: str) -> str:
+        return render.mode_name(
+            config.belt,
+            config.m,
+            args.modes,
+            args.width,
+            args.height,
+            ext,
+            method=args.method,
+            params=params,
+        )
+
+    path = _output_path(args, name_for)
+    ext = path.suffix.lower().lstrip(".")
+    fps = args.fps if args.fps is not None else (20.0 if ext == "gif" else 30.0)
+    animation = render.ModeAnimation(
+        amplitude=args.amplitude, period=args.period, duration=args.duration, fps=fps
+    )
+    options = render.MODE_OPTIONS.replace(width=args.width, height=args.height)
+    if ext == "mp4" and (args.width % 2 or args.height % 2):
+        raise ValueError(
+            f"MP4 needs an even --width and --height, got {args.width}x{args.height}; "
+            "use even sizes or a .gif."
+        )
+    if args.columns is not None and args.columns < 1:
+        raise ValueError(f"--columns must be >= 1, got {args.columns}.")
+
+    try:
+        render.check_gl()
+    except render.GLUnavailableError as e:
+        print(f"tyremjc render-modes: error: {e}", file=sys.stderr)
+        return 4
+    model = build_model(params, config)
+    result = modal_analysis(model, params, config, method=args.method)
+    modes = render.parse_modes(args.modes, result.table)
+
+    progress = "render-modes" if sys.stderr.isatty() else False
+    if len(modes) == 1 or args.layout == "sequence":
+        frames = np.concatenate(
+            [
+                render.render_mode_frames(
+                    model, result, k, options=options, animation=animation, progress=progress
+                )
+                for k in modes
+            ]
+        )
+    else:
+        columns = args.columns or math.ceil(math.sqrt(len(modes)))
+        frames = render.mode_mosaic(
+            model,
+            result,
+            modes,
+            columns=columns,
+            options=options.replace(margin=render.TILE_OPTIONS.margin),
+            animation=animation,
+            progress=progress,
+        )
+    if ext == "png":
+        # The still at the largest displacement: a quarter period in.
+        still = int(round(animation.period * fps / 4)) % len(frames)
+        render.write_image(path, frames[still])
+        n_written = 1
+    else:
+        render.write_video(path, frames, fps)
+        n_written = len(frames)
+    info = {
+        "file": path.name,
+        "belt": config.belt.value,
+        "m": config.m,
+        "method": args.method,
+        "modes_spec": args.modes,
+        "layout": args.layout if len(modes) > 1 else "single",
+        "frames": n_written,
+        "size": [int(frames.shape[2]), int(frames.shape[1])],
+        "animation": dataclasses.asdict(animation),
+        "amplitude_m": animation.amplitude * params.radius,
+        "modes": [
+            {
+                "index": k + 1,
+                "freq_hz": float(result.freq_hz[k]),
+                "n": int(result.table.n[k]),
+                "group": str(result.table.group[k]),
+            }
+            for k in modes
+        ],
+        "params": params.to_dict(),
+    }
+    sidecar = path.with_suffix(".json")
+    sidecar.write_text(json.dumps(info, indent=2) + "\n", encoding="utf-8")
+    size_kb = path.stat().st_size / 1024
+    print(
+        f"wrote {path} ({n_written} frame{'s' * (n_written != 1)}, "
+        f"{frames.shape[2]}x{frames.shape[1]}, {size_kb:.0f} KiB; modes "
+        f"{', '.join(str(k + 1) for k in modes)}) and {sidecar}"
+    )
+    return 0

@@ -1,0 +1,1156 @@
+"""Off-screen rendering of tyre modes and simulations: frames, mosaics and videos.
+
+Back-ends. MuJoCo picks its OpenGL back-end from ``MUJOCO_GL`` when ``mujoco`` is first
+imported; :mod:`tyremjc` sets ``MUJOCO_GL=egl`` if it is unset (EGL runs head-less, on a GPU
+or on Mesa's llvmpipe on a CPU). ``MUJOCO_GL=osmesa`` (needs libOSMesa) and ``glfw`` (needs a
+display) remain possible; :func:`check_gl` reports the active back-end or explains what to
+install.
+
+Speed. Rendering on a CPU is dominated by the floor and by the tessellation of the tread
+capsules, so the defaults (:class:`RenderOptions`) turn shadows, reflections, the skybox and
+multi-sampling off, draw capsules with 20 slices and hide the floor for mode animations; a
+light backdrop behind the tyre replaces the black sky.
+
+Mode animations show ``q = q0 + A sin(2 pi t / T) phi_k`` on the belt joints, where
+``phi_k`` is a mode shape of :class:`tyremjc.modal.ModalResult`, scaled so that the largest
+displacement of any point of the belt centreline is the exaggerated amplitude ``A`` (by
+default 0.05 R), and ``T`` is a visual period (by default 1 s of video per cycle, whatever
+the mode's frequency). Both are written on the frames.
+
+Videos are written with :mod:`mediapy` through the ``ffmpeg`` of :mod:`imageio_ffmpeg`
+(MP4: H.264, yuv420p, even sizes; GIF: one global palette, frame delays in whole
+centiseconds) and read back with ``imageio_ffmpeg.read_frames`` (``mediapy.read_video``
+passes ``-vsync``, which that ffmpeg no longer accepts). mediapy, imageio-ffmpeg, matplotlib
+(labels) and tqdm are imported inside the functions that need them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import enum
+import functools
+import hashlib
+import json
+import math
+import os
+import pathlib
+import sys
+from collections.abc import Iterator
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+import numpy.typing as npt
+
+from tyremjc import _naming as names
+from tyremjc.params import TyreParams
+
+if TYPE_CHECKING:  # annotations only: keep the import of this module cheap
+    from tqdm import tqdm
+
+    from tyremjc.elements import Belt
+    from tyremjc.modal import ModalResult
+    from tyremjc.modeid import ModeTable
+
+__all__ = [
+    "DEFAULT_AMPLITUDE",
+    "GLUnavailableError",
+    "MODE_OPTIONS",
+    "ModeAnimation",
+    "RenderOptions",
+    "TILE_OPTIONS",
+    "TyreRenderer",
+    "Track",
+    "check_gl",
+    "ffmpeg_path",
+    "gl_backend",
+    "mode_displacement",
+    "mode_label",
+    "mode_mosaic",
+    "mode_name",
+    "parse_modes",
+    "read_video",
+    "render_mode_frames",
+    "render_trajectory",
+    "trajectory_frame_times",
+    "tyre_camera",
+    "write_image",
+    "write_video",
+]
+
+# Largest belt-centreline displacement of an animated mode, as a fraction of R [-].
+DEFAULT_AMPLITUDE = 0.05
+
+_BACKDROP_RGBA = (0.93, 0.945, 0.965, 1.0)
+_REFERENCE_RGBA = (0.2, 0.45, 0.9, 1.0)
+_MARKER_RGBA = (0.95, 0.45, 0.05, 1.0)
+_SEPARATOR_RGB = (0.7, 0.72, 0.76)
+_TEXT_RGB = (0.08, 0.08, 0.1)
+_BOX_RGB = (1.0, 1.0, 1.0)
+_VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+class GLUnavailableError(RuntimeError):
+    """No OpenGL context could be created with the selected ``MUJOCO_GL`` back-end."""
+
+
+class Track(enum.Enum):
+    """What the computed camera follows: nothing, the rim, or the rim's x only (rolling)."""
+
+    FIXED = "fixed"
+    RIM = "rim"
+    RIM_X = "rim_x"
+
+    @classmethod
+    def parse(cls, value: Track | str) -> Track:
+        """Returns the tracking mode for an enum member or its name."""
+        if isinstance(value, Track):
+            return value
+        try:
+            return cls(str(value).lower())
+        except ValueError:
+            raise ValueError(
+                f"track must be one of {[t.value for t in cls]}, got {value!r}."
+            ) from None
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class RenderOptions:
+    """How frames are rendered (defaults chosen for speed on a CPU).
+
+    Attributes:
+        width: Frame width [px]; MP4 needs it even.
+        height: Frame height [px]; MP4 needs it even.
+        shadows: Shadow mapping (about 20x slower on llvmpipe) [-].
+        reflection: Floor reflections [-].
+        skybox: Skybox (else the backdrop or black) [-].
+        msaa: 4x multi-sampling (``vis.quality.offsamples``) [-].
+        floor: Whether the floor geom is drawn [-].
+        backdrop: A light, evenly lit panel behind the tyre instead of the black sky [-].
+        reference: Outline of the undeformed belt (through the reference node positions),
+            with radial ticks at the marked nodes' reference positions [-].
+        markers: Number of evenly spaced belt nodes marked with a dot, so that tangential
+            motion shows (0 for none) [-].
+        slices: Tessellation of capsules and cylinders (``vis.quality.numslices``) [-].
+        camera: Name of a model camera (e.g. ``"side"``), or None for a free camera that
+            frames the whole tyre (:func:`tyre_camera`).
+        margin: Free camera: the view spans ``margin`` times the tyre's outer diameter in
+            its smaller dimension [-].
+        elevation: Free camera elevation, 0 for a pure side view along +y [deg].
+        track: Free camera: what it follows (:class:`Track`).
+        hidden_groups: Geom groups not drawn (the rim is group 1, the tread group 2) [-].
+    """
+
+    width: int = 640
+    height: int = 480
+    shadows: bool = False
+    reflection: bool = False
+    skybox: bool = False
+    msaa: bool = False
+    floor: bool = True
+    backdrop: bool = True
+    reference: bool = True
+    markers: int = 16
+    slices: int = 20
+    camera: str | None = None
+    margin: float = 1.3
+    elevation: float = 0.0
+    track: Track = Track.RIM
+    hidden_groups: tuple[int, ...] = ()
+
+    def __post_init__(self) -> None:
+        """Validates the options."""
+        object.__setattr__(self, "track", Track.parse(self.track))
+        for name in ("width", "height"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 8:
+                raise ValueError(f"{name} must be an integer >= 8 [px], got {value!r}.")
+        if self.markers < 0:
+            raise ValueError(f"markers must be >= 0, got {self.markers!r}.")
+        if not 3 <= self.slices <= 100:
+            raise ValueError(f"slices must be in [3, 100], got {self.slices!r}.")
+        if not (math.isfinite(self.margin) and self.margin > 0):
+            raise ValueError(f"margin must be in (0, inf), got {self.margin!r}.")
+        if not -90 < self.elevation < 90:
+            raise ValueError(f"elevation must be in (-90, 90) [deg], got {self.elevation!r}.")
+        if any(not 0 <= g < mujoco.mjNGROUP for g in self.hidden_groups):
+            raise ValueError(
+                f"hidden_groups must be in [0, {mujoco.mjNGROUP}), got {self.hidden_groups}."
+            )
+
+    def replace(self, **changes: object) -> RenderOptions:
+        """Returns a copy with some fields changed."""
+        return dataclasses.replace(self, **changes)
+
+
+# Mode animations: no floor (a fixed rim sits 1 mm above it, the exaggerated mode would cut
+# it), and room above and below the tyre for the labels.
+MODE_OPTIONS = RenderOptions(floor=False, margin=1.4)
+# Mosaic tiles: labels in the corners, so the tyre may fill the height.
+TILE_OPTIONS = RenderOptions(width=200, height=150, floor=False, margin=1.15)
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ModeAnimation:
+    """How a mode is animated: exaggerated amplitude and slowed-down time.
+
+    Attributes:
+        amplitude: Largest displacement of any point of the belt centreline, as a fraction
+            of the belt radius R [-] (exaggerated: real modes are small).
+        period: Visual period of one oscillation cycle [s of video], independent of the
+            mode's frequency (the time axis is slowed to make it visible).
+        duration: Length of the animation [s of video].
+        fps: Frame rate [1/s]; ``round(duration * fps)`` frames. GIF delays are whole
+            centiseconds, so prefer 10, 20, 25 or 50 for GIFs.
+    """
+
+    amplitude: float = DEFAULT_AMPLITUDE
+    period: float = 1.0
+    duration: float = 1.0
+    fps: float = 30.0
+
+    def __post_init__(self) -> None:
+        """Validates the animation settings."""
+        for name in ("amplitude", "period", "duration", "fps"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be in (0, inf), got {value!r}.")
+        if self.n_frames < 1:
+            raise ValueError(
+                f"duration * fps must give >= 1 frame, got {self.duration * self.fps}."
+            )
+
+    @property
+    def n_frames(self) -> int:
+        """Number of frames, ``round(duration * fps)`` [-]."""
+        return int(round(self.duration * self.fps))
+
+    @property
+    def times(self) -> np.ndarray:
+        """Video time of each frame, shape (n_frames,) [s]."""
+        return np.arange(self.n_frames) / self.fps
+
+
+# --------------------------------------------------------------------------- back-end
+
+
+def gl_backend() -> str:
+    """The OpenGL back-end MuJoCo uses in this process: 'egl', 'osmesa', 'glfw', ... ."""
+    cls = getattr(mujoco, "GLContext", None)
+    module = getattr(cls, "__module__", "") or ""
+    if module.startswith("mujoco."):
+        return module.split(".")[1]
+    return os.environ.get("MUJOCO_GL", "") or "unknown"
+
+
+@functools.cache
+def check_gl() -> str:
+    """Creates a tiny off-screen context and renders one frame; returns the back-end name.
+
+    Raises:
+        GLUnavailableError: If no context can be made; the message names ``MUJOCO_GL`` and
+            what to install or try.
+    """
+    backend = gl_backend()
+    try:
+        model = mujoco.MjModel.from_xml_string(
+            '<mujoco><worldbody><geom size="0.1"/></worldbody></mujoco>'
+        )
+        with mujoco.Renderer(model, 16, 16) as renderer:
+            renderer.update_scene(mujoco.MjData(model))
+            renderer.render()
+    except Exception as e:  # ImportError, mujoco.FatalError, RuntimeError, ...
+        raise GLUnavailableError(
+            f"cannot create an OpenGL context with MUJOCO_GL={os.environ.get('MUJOCO_GL', '')!r} "
+            f"(back-end {backend!r}): {type(e).__name__}: {e}. Head-less machines: "
+            "MUJOCO_GL=egl needs libEGL (apt install libegl1, plus libgl1-mesa-dri for "
+            "Mesa's CPU renderer); MUJOCO_GL=osmesa needs libOSMesa (apt install "
+            "libosmesa6); MUJOCO_GL=glfw needs a display. Set MUJOCO_GL before Python "
+            "imports mujoco."
+        ) from e
+    return backend
+
+
+# --------------------------------------------------------------------------- tyre geometry
+
+
+@dataclasses.dataclass(frozen=True)
+class _Belt:
+    """What the renderer needs to know about a generated tyre's belt."""
+
+    m: int
+    dofs_per_node: int
+    radius: float  # mean node radius R [m]
+    outer_radius: float  # tread surface [m]
+    tread_radius: float  # [m]
+    rim_id: int
+    node_ids: np.ndarray  # (m,) body ids of the nodes
+    reference: np.ndarray  # (m, 3) node positions in the rim frame at qpos0 [m]
+
+
+def _belt(model: mujoco.MjModel) -> _Belt:
+    body = mujoco.mjtObj.mjOBJ_BODY
+    m = 0
+    while mujoco.mj_name2id(model, body, names.node_body_name(m)) >= 0:
+        m += 1
+    if m == 0:
+        raise ValueError(
+            f"the model has no belt nodes (bodies named {names.node_body_name(0)!r}...): "
+            "build it with tyremjc.model.build_model."
+        )
+    rim_id = mujoco.mj_name2id(model, body, names.RIM)
+    if rim_id < 0:
+        raise ValueError(f"the model has no body named {names.RIM!r}.")
+    rot = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, names.node_joint_name(0, "rotation"))
+    ids = [mujoco.mj_name2id(model, body, names.node_body_name(i)) for i in range(m)]
+    reference = np.array(model.body_pos[ids], dtype=float)
+    radii = np.linalg.norm(reference, axis=1)
+    tread = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.tread_geom_name(0))
+    tread_radius = float(model.geom_size[tread, 0]) if tread >= 0 else 0.0
+    return _Belt(
+        m=m,
+        dofs_per_node=3 if rot >= 0 else 2,
+        radius=float(radii.mean()),
+        outer_radius=float(radii.max() + tread_radius),
+        tread_radius=tread_radius,
+        rim_id=rim_id,
+        node_ids=np.array(ids),
+        reference=reference,
+    )
+
+
+def tyre_camera(
+    model: mujoco.MjModel, data: mujoco.MjData, options: RenderOptions = MODE_OPTIONS
+) -> mujoco.MjvCamera:
+    """A free camera looking along +y at the rim, framing the whole tyre.
+
+    The distance puts ``options.margin`` times the outer tyre diameter across the smaller
+    image dimension, for the model's vertical field of view (``vis.global.fovy``).
+
+    Args:
+        model: A generated tyre model.
+        data: Its data after kinematics (the rim position is read from ``data.xpos``).
+        options: Frame size, margin and elevation.
+
+    Returns:
+        The camera (lookat at the rim centre).
+    """
+    belt = _belt(model)
+    return _free_camera(model, belt.outer_radius, data.xpos[belt.rim_id], options)
+
+
+def _free_camera(
+    model: mujoco.MjModel, outer_radius: float, lookat: npt.ArrayLike, options: RenderOptions
+) -> mujoco.MjvCamera:
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    half_fovy = math.radians(model.vis.global_.fovy) / 2
+    aspect = options.width / options.height
+    cam.distance = options.margin * outer_radius / (math.tan(half_fovy) * min(1.0, aspect))
+    cam.azimuth = 90.0
+    cam.elevation = -options.elevation
+    cam.lookat[:] = lookat
+    return cam
+
+
+# --------------------------------------------------------------------------- renderer
+
+
+@contextlib.contextmanager
+def _vis_overrides(model: mujoco.MjModel, options: RenderOptions) -> Iterator[None]:
+    """Sets the model's visual settings read when the GL context is made; restores them."""
+    q, g = model.vis.quality, model.vis.global_
+    saved = (q.offsamples, q.numslices, q.numstacks, g.offwidth, g.offheight)
+    q.offsamples = 4 if options.msaa else 0
+    q.numslices = options.slices
+    q.numstacks = max(4, options.slices // 2)
+    g.offwidth = max(g.offwidth, options.width)
+    g.offheight = max(g.offheight, options.height)
+    try:
+        yield
+    finally:
+        q.offsamples, q.numslices, q.numstacks, g.offwidth, g.offheight = saved
+
+
+class TyreRenderer:
+    """Renders a generated tyre model off-screen with :class:`RenderOptions`.
+
+    Use as a context manager (``with TyreRenderer(model, options) as r: r.render(data)``)
+    or call :meth:`close`. The model's visual settings are changed only while the GL
+    context is made, and restored.
+    """
+
+    def __init__(self, model: mujoco.MjModel, options: RenderOptions = MODE_OPTIONS) -> None:
+        """Makes the GL context.
+
+        Args:
+            model: A model built by :func:`tyremjc.model.build_model`.
+            options: Render settings.
+
+        Raises:
+            GLUnavailableError: If no OpenGL context can be made.
+            ValueError: If ``options.camera`` is not a camera of the model.
+        """
+        check_gl()
+        cam_id = -1
+        if options.camera is not None:
+            cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, options.camera)
+            if cam_id < 0:
+                raise ValueError(f"the model has no camera {options.camera!r}.")
+        self.model = model
+        self.options = options
+        self.belt = _belt(model)
+        with _vis_overrides(model, options):
+            self._renderer = mujoco.Renderer(model, options.height, options.width)
+        self._scene_option = mujoco.MjvOption()
+        for group in options.hidden_groups:
+            self._scene_option.geomgroup[group] = 0
+        self._floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.FLOOR)
+        self._anchor: np.ndarray | None = None  # first rim position, for Track.FIXED / RIM_X
+
+    def __enter__(self) -> TyreRenderer:
+        """Returns self."""
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        """Closes the renderer."""
+        self.close()
+
+    def close(self) -> None:
+        """Frees the GL context."""
+        self._renderer.close()
+
+    def camera(self, data: mujoco.MjData) -> mujoco.MjvCamera | str:
+        """The camera for the current state (a model camera name, or a tracking free camera)."""
+        if self.options.camera is not None:
+            return self.options.camera
+        rim = np.array(data.xpos[self.belt.rim_id])
+        if self._anchor is None:
+            self._anchor = rim
+        lookat = {
+            Track.RIM: rim,
+            Track.FIXED: self._anchor,
+            Track.RIM_X: np.array([rim[0], self._anchor[1], self._anchor[2]]),
+        }[self.options.track]
+        return _free_camera(self.model, self.belt.outer_radius, lookat, self.options)
+
+    def render(self, data: mujoco.MjData) -> np.ndarray:
+        """Renders the state in ``data`` (kinematics must be current).
+
+        Returns:
+            The frame, shape (height, width, 3), uint8 RGB.
+        """
+        cam = self.camera(data)
+        self._renderer.update_scene(data, camera=cam, scene_option=self._scene_option)
+        self._style(self._renderer.scene, data, cam)
+        return self._renderer.render()
+
+    def _style(
+        self, scene: mujoco.MjvScene, data: mujoco.MjData, cam: mujoco.MjvCamera | str
+    ) -> None:
+        opts = self.options
+        flags = mujoco.mjtRndFlag
+        scene.flags[flags.mjRND_SHADOW] = opts.shadows
+        scene.flags[flags.mjRND_REFLECTION] = opts.reflection
+        scene.flags[flags.mjRND_SKYBOX] = opts.skybox
+        if not opts.floor and self._floor >= 0:
+            for geom in scene.geoms[: scene.ngeom]:
+                if geom.objtype == mujoco.mjtObj.mjOBJ_GEOM and geom.objid == self._floor:
+                    geom.type = mujoco.mjtGeom.mjGEOM_NONE
+        # The scenes' headlight plus key light saturate the rim: tone them down.
+        for light in scene.lights[: scene.nlight]:
+            light.diffuse[:] = np.asarray(light.diffuse) * 0.55
+            light.specular[:] = np.asarray(light.specular) * 0.5
+        rim_pos = np.array(data.xpos[self.belt.rim_id])
+        rim_mat = np.array(data.xmat[self.belt.rim_id]).reshape(3, 3)
+        if opts.reference:
+            self._add_reference(scene, rim_pos, rim_mat)
+        if opts.markers:
+            self._add_markers(scene, data)
+        if opts.backdrop:
+            self._add_backdrop(scene, cam, rim_pos)
+
+    def _new_geom(self, scene: mujoco.MjvScene) -> mujoco.MjvGeom | None:
+        if scene.ngeom >= scene.maxgeom:
+            return None
+        scene.ngeom += 1
+        return scene.geoms[scene.ngeom - 1]
+
+    def _marked(self) -> np.ndarray:
+        m, k = self.belt.m, min(self.options.markers, self.belt.m)
+        return np.unique(np.round(np.arange(k) * m / max(k, 1)).astype(int) % m)
+
+    def _line(self, scene: mujoco.MjvScene, a: np.ndarray, b: np.ndarray, width: float) -> bool:
+        geom = self._new_geom(scene)
+        if geom is None:
+            return False
+        mujoco.mjv_initGeom(
+            geom, mujoco.mjtGeom.mjGEOM_LINE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
+            np.array(_REFERENCE_RGBA, dtype=np.float32),
+        )  # fmt: skip
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, width, a, b)
+        geom.category = mujoco.mjtCatBit.mjCAT_DECOR
+        return True
+
+    def _add_reference(self, scene: mujoco.MjvScene, pos: np.ndarray, mat: np.ndarray) -> None:
+        # Just behind the tread (+y, away from the camera), so the undeformed tread hides it.
+        belt = self.belt
+        ref = belt.reference + np.array([0.0, 1.5 * belt.tread_radius, 0.0])
+        points = pos + ref @ mat.T
+        width = max(1.0, self.options.height / 240)
+        for i in range(len(points)):
+            if not self._line(scene, points[i], points[(i + 1) % len(points)], width):
+                return
+        tick = 3.0 * belt.tread_radius / belt.radius
+        for i in self._marked():
+            a, b = (pos + (ref[i] * (1 + s)) @ mat.T for s in (-tick, tick))
+            if not self._line(scene, a, b, width):
+                return
+
+    def _add_markers(self, scene: mujoco.MjvScene, data: mujoco.MjData) -> None:
+        size = np.array([1.7 * self.belt.tread_radius, 0.0, 0.0])
+        for i in self._marked():
+            geom = self._new_geom(scene)
+            if geom is None:
+                return
+            mujoco.mjv_initGeom(
+                geom, mujoco.mjtGeom.mjGEOM_SPHERE, size, data.xpos[self.belt.node_ids[i]],
+                np.eye(3).ravel(), np.array(_MARKER_RGBA, dtype=np.float32),
+            )  # fmt: skip
+            geom.category = mujoco.mjtCatBit.mjCAT_DECOR
+
+    def _add_backdrop(
+        self, scene: mujoco.MjvScene, cam: mujoco.MjvCamera | str, rim: np.ndarray
+    ) -> None:
+        geom = self._new_geom(scene)
+        if geom is None:
+            return
+        lookat = np.array(cam.lookat) if isinstance(cam, mujoco.MjvCamera) else rim
+        dist = cam.distance if isinstance(cam, mujoco.MjvCamera) else 4 * self.belt.outer_radius
+        behind = 2.0 * self.belt.outer_radius
+        half = 2.0 * (dist + behind) * math.tan(math.radians(self.model.vis.global_.fovy) / 2)
+        aspect = self.options.width / self.options.height
+        size = np.array([half * max(1.0, aspect), 0.01, half])
+        mujoco.mjv_initGeom(
+            geom, mujoco.mjtGeom.mjGEOM_BOX, size, lookat + [0.0, behind, 0.0],
+            np.eye(3).ravel(), np.array(_BACKDROP_RGBA, dtype=np.float32),
+        )  # fmt: skip
+        geom.emission = 0.45
+        geom.specular = 0.0
+        geom.category = mujoco.mjtCatBit.mjCAT_DECOR
+
+
+# --------------------------------------------------------------------------- labels
+
+
+@functools.lru_cache(maxsize=256)
+def _text_mask(text: str, px: int) -> np.ndarray:
+    """Coverage mask of a line of text (DejaVu Sans, matplotlib Agg), shape (h, w) in [0, 1]."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(1, 1), dpi=72)  # 1 pt = 1 px
+    canvas = FigureCanvasAgg(fig)
+    fig.patch.set_alpha(0.0)
+    artist = fig.text(0, 0, text, fontsize=px, family="DejaVu Sans", ha="left", va="bottom")
+    box = artist.get_window_extent(canvas.get_renderer())
+    width, height = int(math.ceil(box.width)) + 2, int(math.ceil(box.height)) + 2
+    fig.set_size_inches(width / 72, height / 72)
+    artist.set_position((1 / width, 1 / height))
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., 3].astype(np.float32) / 255.0
+
+
+def _font_px(height: int) -> int:
+    return int(np.clip(round(height / 15), 10, 20))
+
+
+def _draw_text(
+    frame: np.ndarray, text: str, x: int, y: int, px: int, *, anchor: str = "nw", box: bool = True
+) -> None:
+    """Draws text in place onto an RGB uint8 frame, on a translucent white box.
+
+    ``anchor`` names the corner at (x, y): two letters from n/s and w/e.
+    """
+    mask = _text_mask(text, px)
+    pad = max(1, px // 6)
+    h, w = mask.shape[0] + 2 * pad, mask.shape[1] + 2 * pad
+    x0 = x - w if "e" in anchor else x
+    y0 = y - h if "s" in anchor else y
+    fy, fx = (
+        slice(max(y0, 0), min(y0 + h, frame.shape[0])),
+        slice(max(x0, 0), min(x0 + w, frame.shape[1])),
+    )
+    if fy.start >= fy.stop or fx.start >= fx.stop:
+        return
+    region = frame[fy, fx].astype(np.float32) / 255.0
+    cover = np.zeros((h, w), np.float32)
+    cover[pad : pad + mask.shape[0], pad : pad + mask.shape[1]] = mask
+    cover = cover[fy.start - y0 : fy.stop - y0, fx.start - x0 : fx.stop - x0, None]
+    if box:
+        region = region * 0.35 + np.array(_BOX_RGB, np.float32) * 0.65
+    region = region * (1 - cover) + np.array(_TEXT_RGB, np.float32) * cover
+    frame[fy, fx] = np.round(region * 255).astype(np.uint8)
+
+
+def mode_label(result: ModalResult, k: int) -> tuple[str, str]:
+    """Short labels of mode k (0-based): ("n=2 radial", "111.6 Hz")."""
+    table = result.table
+    return f"n={int(table.n[k])} {table.group[k]}", f"{float(result.freq_hz[k]):.1f} Hz"
+
+
+def _caption(belt: _Belt, anim: ModeAnimation) -> list[str]:
+    mm = anim.amplitude * belt.radius * 1e3
+    return [
+        f"exaggerated: largest displacement {anim.amplitude:g} R = {mm:.3g} mm",
+        f"time slowed: 1 cycle per {anim.period:g} s of video",
+    ]
+
+
+def _draw_lines(frame: np.ndarray, parts: list[str], x: int, y: int, px: int, **kw: object) -> None:
+    """Draws parts on one line (joined by ';') if it fits, else one per line, upwards from y."""
+    line = ";  ".join(parts)
+    if _text_mask(line, px).shape[1] + 2 * max(1, px // 6) <= frame.shape[1] - 2 * x:
+        parts = [line]
+    step = _text_mask("Ag", px).shape[0] + 2 * max(1, px // 6)
+    for i, part in enumerate(reversed(parts)):
+        _draw_text(frame, part, x, y - i * step, px, anchor="sw", **kw)
+
+
+# --------------------------------------------------------------------------- modes
+
+
+def _check_mode(model: mujoco.MjModel, result: ModalResult, k: int) -> _Belt:
+    belt = _belt(model)
+    table = result.table
+    if (table.m, table.dofs_per_node) != (belt.m, belt.dofs_per_node):
+        raise ValueError(
+            f"the modes are of a belt with m={table.m}, {table.dofs_per_node} DOFs per node, "
+            f"the model has m={belt.m}, {belt.dofs_per_node}."
+        )
+    n_modes = len(result.freq_hz)
+    if isinstance(k, bool) or not isinstance(k, int | np.integer) or not 0 <= k < n_modes:
+        raise ValueError(
+            f"mode index k must be in [0, {n_modes - 1}] (0-based, by frequency), got {k!r}."
+        )
+    return belt
+
+
+def mode_displacement(
+    model: mujoco.MjModel, result: ModalResult, k: int, amplitude: float
+) -> np.ndarray:
+    """Mode k's shape scaled so its largest belt-centreline displacement is ``amplitude * R``.
+
+    A node's tread segment reaches +-c/2 along the belt (c the chord), so the displacement
+    of its ends is sqrt((|u_r| + |phi| c/2)^2 + u_theta^2); the largest over the nodes is
+    set to ``amplitude * R``.
+
+    Args:
+        model: The tyre model the modes belong to.
+        result: A :class:`tyremjc.modal.ModalResult`.
+        k: Mode index in frequency order, 0-based.
+        amplitude: Largest displacement as a fraction of the belt radius R [-].
+
+    Returns:
+        The scaled shape in polar node coordinates, shape (a m,) [m, rad].
+    """
+    belt = _check_mode(model, result, k)
+    shape = np.asarray(result.shapes[k], dtype=float).reshape(belt.m, belt.dofs_per_node)
+    chord = 2 * belt.radius * math.sin(math.pi / belt.m)
+    radial = np.abs(shape[:, 0])
+    if belt.dofs_per_node == 3:
+        radial = radial + np.abs(shape[:, 2]) * chord / 2
+    peak = float(np.max(np.hypot(radial, shape[:, 1])))
+    if not peak > 0:
+        raise ValueError(f"mode {k} has a zero shape.")
+    return (amplitude * belt.radius / peak) * shape.ravel()
+
+
+def _mode_frames(
+    renderer: TyreRenderer, result: ModalResult, k: int, anim: ModeAnimation, bar: tqdm | None
+) -> np.ndarray:
+    from tyremjc.model import belt_qpos_indices
+
+    model = renderer.model
+    belt = renderer.belt
+    phi = mode_displacement(model, result, k, anim.amplitude)
+    idx = belt_qpos_indices(model, belt.m, belt.dofs_per_node)
+    q0 = np.asarray(getattr(result.linearization, "qpos", model.qpos0), dtype=float)
+    data = mujoco.MjData(model)
+    frames = np.empty((anim.n_frames, renderer.options.height, renderer.options.width, 3), np.uint8)
+    for i, t in enumerate(anim.times):
+        data.qpos[:] = q0
+        data.qpos[idx] += math.sin(2 * math.pi * t / anim.period) * phi
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_camlight(model, data)
+        frames[i] = renderer.render(data)
+        if bar is not None:
+            bar.update()
+    return frames
+
+
+def _progress(total: int, progress: bool | str, what: str) -> tqdm | None:
+    if not progress:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        desc=progress if isinstance(progress, str) else what,
+        unit="frame",
+        file=sys.stderr,
+        mininterval=0.5,
+        leave=False,
+    )
+
+
+def render_mode_frames(
+    model: mujoco.MjModel,
+    result: ModalResult,
+    k: int,
+    *,
+    options: RenderOptions = MODE_OPTIONS,
+    animation: ModeAnimation = ModeAnimation(),  # noqa: B008 (frozen)
+    label: bool = True,
+    progress: bool | str = False,
+) -> np.ndarray:
+    """Animation of mode k: ``q = q0 + A sin(2 pi t / T) phi_k`` on the belt joints.
+
+    ``q0`` is the linearisation point of ``result``; ``A`` and ``T`` are
+    ``animation.amplitude`` (times R) and ``animation.period``; frame i is at video time
+    ``t = i / fps``. The label names the mode, its real frequency, the exaggeration and
+    the slowed time.
+
+    Args:
+        model: The tyre model the modes were computed on.
+        result: A :class:`tyremjc.modal.ModalResult`.
+        k: Mode index in frequency order, 0-based.
+        options: Render settings (default: no floor).
+        animation: Amplitude, visual period, duration and frame rate.
+        label: Draw the labels.
+        progress: Show a tqdm progress bar on stderr; a string is its label.
+
+    Returns:
+        Frames, shape (round(duration * fps), height, width, 3), uint8 RGB.
+    """
+    _check_mode(model, result, k)
+    bar = _progress(animation.n_frames, progress, f"mode {k + 1}")
+    try:
+        with TyreRenderer(model, options) as renderer:
+            frames = _mode_frames(renderer, result, k, animation, bar)
+    finally:
+        if bar is not None:
+            bar.close()
+    if label:
+        px = _font_px(options.height)
+        what, freq = mode_label(result, k)
+        caption = _caption(_belt(model), animation)
+        for frame in frames:
+            _draw_text(frame, f"mode {k + 1}: {what}, {freq}", 2, 2, px)
+            _draw_lines(frame, caption, 2, options.height - 2, max(9, px - 3))
+    return frames
+
+
+def mode_mosaic(
+    model: mujoco.MjModel,
+    result: ModalResult,
+    modes: Sequence[int],
+    *,
+    columns: int = 4,
+    options: RenderOptions = TILE_OPTIONS,
+    animation: ModeAnimation = ModeAnimation(),  # noqa: B008 (frozen)
+    caption: str | None = "",
+    progress: bool | str = False,
+) -> np.ndarray:
+    """A grid of mode animations, each tile labelled with its n, group and frequency.
+
+    Args:
+        model: The tyre model the modes were computed on.
+        result: A :class:`tyremjc.modal.ModalResult`.
+        modes: Mode indices in frequency order, 0-based.
+        columns: Tiles per row [-].
+        options: Render settings of one tile (its width and height).
+        animation: Amplitude, visual period, duration and frame rate (shared).
+        caption: Text of a strip under the grid; "" for the amplitude and time-scale note,
+            None for no strip.
+        progress: Show a tqdm progress bar on stderr; a string is its label.
+
+    Returns:
+        Frames, shape (n_frames, rows * height [+ strip], columns * width, 3), uint8 RGB;
+        the strip height is even, so even tiles give an even mosaic.
+    """
+    modes = [int(k) for k in modes]
+    if not modes:
+        raise ValueError("modes must name at least one mode.")
+    if columns < 1:
+        raise ValueError(f"columns must be >= 1, got {columns!r}.")
+    for k in modes:
+        _check_mode(model, result, k)
+    columns = min(columns, len(modes))
+    rows = -(-len(modes) // columns)
+    w, h = options.width, options.height
+    px = _font_px(h)
+    strip = 0 if caption is None else 2 * ((px + 2 * max(1, px // 6) + 3) // 2)
+    out = np.empty((animation.n_frames, rows * h + strip, columns * w, 3), np.uint8)
+    bar = _progress(animation.n_frames * len(modes), progress, "modes")
+    try:
+        with TyreRenderer(model, options) as renderer:
+            for j, k in enumerate(modes):
+                r, c = divmod(j, columns)
+                tile = _mode_frames(renderer, result, k, animation, bar)
+                if j == 0:  # empty tiles and the strip take the rendered background
+                    out[:] = tile[0, h // 2, 0]
+                what, freq = mode_label(result, k)
+                for frame in tile:
+                    _draw_text(frame, what, 1, 1, px)
+                    _draw_text(frame, freq, w - 1, 1, px, anchor="ne")
+                    _draw_text(frame, f"#{k + 1}", 1, h - 1, px, anchor="sw")
+                tile[:, :, -1] = tile[:, -1, :] = np.round(np.array(_SEPARATOR_RGB) * 255)
+                out[:, r * h : (r + 1) * h, c * w : (c + 1) * w] = tile
+    finally:
+        if bar is not None:
+            bar.close()
+    if caption is not None:
+        text = caption or ";  ".join(_caption(_belt(model), animation))
+        for frame in out:
+            _draw_text(frame, text, 2, rows * h + strip - 1, px, anchor="sw", box=False)
+    return out
+
+
+# --------------------------------------------------------------------------- trajectories
+
+
+def trajectory_frame_times(
+    times: npt.ArrayLike, fps: float, speed: float = 1.0
+) -> tuple[np.ndarray, np.ndarray]:
+    """Which recorded sample each video frame shows.
+
+    Frame j shows simulated time ``times[0] + j * speed / fps`` (``speed`` < 1 is slow
+    motion), for every such time up to ``times[-1]``; the nearest recorded sample is used.
+
+    Args:
+        times: Recorded times, increasing, shape (nt,) [s].
+        fps: Video frame rate [1/s].
+        speed: Simulated seconds per video second [-] (1 real time, 0.1 ten times slower).
+
+    Returns:
+        (simulated time of each frame [s], index into ``times``), both shape (n_frames,).
+    """
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or t.size < 1 or not np.all(np.isfinite(t)):
+        raise ValueError(f"times must be a finite 1-D array with >= 1 sample, got shape {t.shape}.")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("times must be strictly increasing.")
+    for name, value in (("fps", fps), ("speed", speed)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be in (0, inf), got {value!r}.")
+    n = int(math.floor((t[-1] - t[0]) * fps / speed + 1e-9)) + 1
+    wanted = t[0] + np.arange(n) * speed / fps
+    hi = np.clip(np.searchsorted(t, wanted), 1, max(1, t.size - 1))
+    lo = hi - 1
+    if t.size == 1:
+        return wanted, np.zeros(n, dtype=int)
+    pick = np.where(np.abs(t[hi] - wanted) < np.abs(wanted - t[lo]), hi, lo)
+    return wanted, pick
+
+
+def render_trajectory(
+    model: mujoco.MjModel,
+    qpos_series: npt.ArrayLike,
+    times: npt.ArrayLike,
+    fps: float = 30.0,
+    speed: float = 1.0,
+    *,
+    options: RenderOptions = RenderOptions(),  # noqa: B008 (frozen)
+    label: bool = True,
+    progress: bool | str = False,
+) -> np.ndarray:
+    """Renders a recorded simulation in real time or slow motion.
+
+    Args:
+        model: The simulated tyre model.
+        qpos_series: Recorded positions, shape (nt, nq) [m, rad].
+        times: Their times, increasing, shape (nt,) [s].
+        fps: Video frame rate [1/s].
+        speed: Simulated seconds per video second [-] (1 real time, 0.1 ten times slower).
+        options: Render settings (default: floor shown, camera tracking the rim).
+        label: Draw the simulated time and the speed.
+        progress: Show a tqdm progress bar on stderr; a string is its label.
+
+    Returns:
+        Frames, shape (n_frames, height, width, 3), uint8 RGB, with n_frames from
+        :func:`trajectory_frame_times`.
+    """
+    qpos = np.asarray(qpos_series, dtype=float)
+    t = np.asarray(times, dtype=float)
+    if qpos.ndim != 2 or qpos.shape[1] != model.nq:
+        raise ValueError(f"qpos_series must have shape (nt, {model.nq}), got {qpos.shape}.")
+    if t.shape != (qpos.shape[0],):
+        raise ValueError(f"times must have shape ({qpos.shape[0]},), got {t.shape}.")
+    wanted, pick = trajectory_frame_times(t, fps, speed)
+    frames = np.empty((len(pick), options.height, options.width, 3), np.uint8)
+    speed_text = "real time" if speed == 1 else f"{speed:g}x speed"
+    px = _font_px(options.height)
+    data = mujoco.MjData(model)
+    bar = _progress(len(pick), progress, "frames")
+    try:
+        with TyreRenderer(model, options) as renderer:
+            for j, i in enumerate(pick):
+                data.qpos[:] = qpos[i]
+                mujoco.mj_kinematics(model, data)
+                mujoco.mj_camlight(model, data)
+                frames[j] = renderer.render(data)
+                if label:
+                    _draw_text(frames[j], f"t = {wanted[j]:.3f} s  ({speed_text})", 2, 2, px)
+                if bar is not None:
+                    bar.update()
+    finally:
+        if bar is not None:
+            bar.close()
+    return frames
+
+
+# --------------------------------------------------------------------------- mode specs, names
+
+
+def parse_modes(spec: str, table: ModeTable) -> list[int]:
+    """Parses a mode selection into 0-based indices in frequency order.
+
+    Items, separated by commas: ``k`` (1-based index in frequency order), ``a-b`` (an
+    inclusive range of them), or ``n<N><g>`` for the first (lowest) mode of modal number
+    N and group g: ``r`` radial, ``t`` tangential, ``rot`` rotation (or the full group
+    name), e.g. ``"1-6"``, ``"2,3,7"``, ``"n2r,n3r,n0t"``. Duplicates are dropped.
+
+    Args:
+        spec: The selection.
+        table: The :class:`tyremjc.modeid.ModeTable` of the modes.
+
+    Returns:
+        Indices, in the order given.
+
+    Raises:
+        ValueError: For a malformed item, an index out of range or an absent (n, group).
+    """
+    groups = {"r": "radial", "t": "tangential", "rot": "rotation"}
+    n_modes = len(table.freq_hz)
+    out: list[int] = []
+    items = [s.strip().lower() for s in str(spec).split(",")]
+    if not any(items):
+        raise ValueError(f"the mode selection is empty: {spec!r}.")
+    for item in items:
+        if item.startswith("n"):
+            digits = "".join(ch for ch in item[1:] if ch.isdigit())
+            rest = item[1 + len(digits) :]
+            group = groups.get(rest, rest)
+            if not digits or group not in groups.values():
+                raise ValueError(
+                    f"mode item {item!r}: expected n<N><group>, group r, t or rot (e.g. 'n2r')."
+                )
+            hits = np.flatnonzero(
+                (np.asarray(table.n) == int(digits)) & (np.asarray(table.group) == group)
+            )
+            if hits.size == 0:
+                raise ValueError(
+                    f"no mode with n={digits} in group {group!r} among the {n_modes} modes."
+                )
+            picked = [int(hits[0])]
+        else:
+            lo, sep, hi = item.partition("-")
+            try:
+                a, b = int(lo), int(hi if sep else lo)
+            except ValueError:
+                raise ValueError(
+                    f"mode item {item!r}: expected k, a-b (1-based, by frequency) or n<N><group>."
+                ) from None
+            if not 1 <= a <= b <= n_modes:
+                raise ValueError(
+                    f"mode item {item!r}: indices must satisfy 1 <= a <= b <= {n_modes}."
+                )
+            picked = list(range(a - 1, b))
+        out.extend(k for k in picked if k not in out)
+    return out
+
+
+def _spec_tag(modes_spec: str | Sequence[int]) -> str:
+    if isinstance(modes_spec, str):
+        items = [s.strip().lower() for s in modes_spec.split(",") if s.strip()]
+    else:  # 1-based indices: runs as a-b
+        ks = [int(k) for k in modes_spec]
+        items, i = [], 0
+        while i < len(ks):
+            j = i
+            while j + 1 < len(ks) and ks[j + 1] == ks[j] + 1:
+                j += 1
+            items.append(f"{ks[i]}-{ks[j]}" if j > i else f"{ks[i]}")
+            i = j + 1
+    tag = "_".join(items)
+    if not tag or any(not (ch.isalnum() or ch in "-_") for ch in tag):
+        raise ValueError(f"mode selection {modes_spec!r} cannot be used in a file name.")
+    return tag
+
+
+def mode_name(
+    belt: Belt | str,
+    m: int,
+    modes_spec: str | Sequence[int],
+    width: int,
+    height: int,
+    ext: str = "mp4",
+    *,
+    method: str = "transition",
+    params: TyreParams | None = None,
+) -> str:
+    """Deterministic file name of a mode render, e.g. ``beamstring_m64_modes1-6_640x480.mp4``.
+
+    Args:
+        belt: Belt (:class:`tyremjc.elements.Belt` or its name).
+        m: Number of belt elements [-].
+        modes_spec: The selection as typed (``"1-6"``, ``"n2r,n3r"``) or 1-based indices.
+        width: Frame (tile) width [px].
+        height: Frame (tile) height [px].
+        ext: Suffix, with or without the dot.
+        method: Modal method; anything but ``transition`` is appended.
+        params: Tyre parameters; when they differ from Table 1 a short hash of them is
+            appended (``_p1a2b3c4d``).
+
+    Returns:
+        The file name.
+    """
+    belt_name = getattr(belt, "value", str(belt)).lower()
+    name = f"{belt_name}_m{int(m)}_modes{_spec_tag(modes_spec)}_{int(width)}x{int(height)}"
+    if method != "transition":
+        name += f"_{method}"
+    if params is not None:
+        if params != TyreParams():
+            blob = json.dumps(dataclasses.asdict(params), sort_keys=True).encode()
+            name += f"_p{hashlib.sha1(blob).hexdigest()[:8]}"
+    return f"{name}.{ext.lstrip('.')}"
+
+
+# --------------------------------------------------------------------------- video files
+
+
+def ffmpeg_path() -> str:
+    """Path of the ffmpeg binary bundled with imageio-ffmpeg.
+
+    Raises:
+        RuntimeError: If imageio-ffmpeg is missing or has no binary for this platform.
+    """
+    try:
+        import imageio_ffmpeg
+    except ImportError as e:
+        raise RuntimeError("writing videos needs imageio-ffmpeg: pip install imageio-ffmpeg") from e
+    try:
+        return imageio_ffmpeg.get_ffmpeg_exe()
+    except RuntimeError as e:
+        raise RuntimeError(
+            f"imageio-ffmpeg has no ffmpeg binary here ({e}); set IMAGEIO_FFMPEG_EXE to an ffmpeg."
+        ) from e
+
+
+def _mediapy():
+    import mediapy
+
+    mediapy.set_ffmpeg(ffmpeg_path())
+    return mediapy
+
+
+def _check_frames(frames: npt.ArrayLike) -> np.ndarray:
+    arr = np.asarray(frames)
+    if arr.ndim != 4 or arr.shape[-1] != 3 or arr.shape[0] < 1:
+        raise ValueError(f"frames must have shape (n >= 1, height, width, 3), got {arr.shape}.")
+    if arr.dtype != np.uint8:
+        raise ValueError(f"frames must be uint8, got {arr.dtype}.")
+    return arr
+
+
+def write_video(path: str | os.PathLike, frames: npt.ArrayLike, fps: float) -> pathlib.Path:
+    """Writes frames as .mp4 (H.264, yuv420p) or .gif, chosen by the suffix.
+
+    GIF frame delays are whole centiseconds, so a GIF plays at 100 / round(100 / fps) fps.
+
+    Args:
+        path: Output file; its folder is created.
+        frames: Frames, shape (n, height, width, 3), uint8 RGB; MP4 needs even sizes.
+        fps: Frame rate [1/s].
+
+    Returns:
+        The path written.
+
+    Raises:
+        ValueError: For another suffix, odd MP4 sizes or malformed frames.
+    """
+    path = pathlib.Path(path)
+    arr = _check_frames(frames)
+    suffix = path.suffix.lower()
+    if suffix not in _VIDEO_SUFFIXES:
+        raise ValueError(
+            f"video file must end in {' or '.join(_VIDEO_SUFFIXES)}, got {str(path)!r}."
+        )
+    if not (math.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps must be in (0, inf), got {fps!r}.")
+    h, w = arr.shape[1:3]
+    if suffix == ".mp4" and (w % 2 or h % 2):
+        raise ValueError(
+            f"MP4 (H.264, yuv420p) needs an even width and height, got {w}x{h}; use .gif."
+        )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    media = _mediapy()
+    if suffix == ".gif":
+        media.write_video(path, arr, fps=fps, codec="gif")
+    else:
+        media.write_video(path, arr, fps=fps, codec="h264", encoded_format="yuv420p")
+    return path
+
+
+def write_image(path: str | os.PathLike, image: npt.ArrayLike) -> pathlib.Path:
+    """Writes one frame (shape (height, width, 3), uint8) as PNG; returns the path."""
+    path = pathlib.Path(path)
+    arr = _check_frames(np.asarray(image)[None])[0]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    _mediapy().write_image(path, arr)
+    return path
+
+
+def read_video(
+    path: str | os.PathLike,
+    *,
+    n_frames: int | None = None,
+    size: tuple[int, int] | None = None,
+) -> np.ndarray:
+    """Decodes a video file with ``imageio_ffmpeg.read_frames``.
+
+    Args:
+        path: An .mp4 or .gif file.
+        n_frames: Expected number of frames, or None.
+        size: Expected (width, height) [px], or None.
+
+    Returns:
+        Frames, shape (n, height, width, 3), uint8 RGB.
+
+    Raises:
+        FileNotFoundError: If the file does not exist.
+        ValueError: If a frame is truncated or the count or size differ from the expected.
+    """
+    import imageio_ffmpeg
+
+    path = pathlib.Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no video file {str(path)!r}.")
+    reader = imageio_ffmpeg.read_frames(str(path), pix_fmt="rgb24")
+    meta = next(reader)
+    w, h = meta["size"]
+    frames = []
+    for i, raw in enumerate(reader):
+        if len(raw) != w * h * 3:
+            raise ValueError(f"{path}: frame {i} has {len(raw)} bytes, expected {w * h * 3}.")
+        frames.append(np.frombuffer(raw, np.uint8).reshape(h, w, 3))
+    if size is not None and tuple(size) != (w, h):
+        raise ValueError(f"{path}: size {w}x{h}, expected {size[0]}x{size[1]}.")
+    if n_frames is not None and len(frames) != n_frames:
+        raise ValueError(f"{path}: {len(frames)} frames, expected {n_frames}.")
+    if not frames:
+        raise ValueError(f"{path}: no frames decoded.")
+    return np.stack(frames)
