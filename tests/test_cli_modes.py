@@ -77,9 +77,8 @@ def test_text_table(capsys):
         (["-m", "6"], "must be an even integer >= 8, got 6"),
         (["-m", "18", "--belt", "beam", "-m", "19"], "must be even"),
         (["--belt", "shell"], "belt must be one of ['truss', 'beam', 'beamstring'], got 'shell'"),
-        (["--method", "transition"], "method 'transition' (MuJoCo"),
-        (["--method", "inverse"], "is not available yet; available methods: ['fe']"),
-        (["--method", "magic"], "method must be one of ['fe'], got 'magic'"),
+        (["--method", "magic"], "method must be one of ['fe'"),
+        (["--method", "transition", "--n-modes", "4"], "--n-modes is only supported"),
         (["--mass", "heavy"], "mass must be one of"),
         (["--solver", "banded"], "solver 'banded' needs mass='lumped'"),
         (["--solver", "sparse"], "pass n_modes"),
@@ -127,3 +126,15 @@ def test_method_may_not_overwrite_reserved_keys(capsys, monkeypatch):
     monkeypatch.setitem(modes_cmd._METHODS, "bad", (bad, "test double"))
     assert cli.main(["modes", "-m", "8", "--method", "bad", "--json"]) == 2
     assert "reserved info keys ['modes']" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("method", ["transition", "inverse"])
+def test_mujoco_methods_equal_the_lumped_fe_twin(capsys, method):
+    out = _json(capsys, ["modes", "--belt", "beam", "-m", "16", "--method", method, "--json"])
+    twin = fe.solve_modes(TyreParams(), "beam", 16, mass="lumped", solver="bloch")
+    got = [rec["freq_hz"] for rec in out["modes"]]
+    assert len(got) == 48
+    np.testing.assert_allclose(got, twin.freq_hz, rtol=1e-6)
+    assert [rec["n"] for rec in out["modes"]] == twin.table.n.tolist()
+    assert set(out["modes"][0]) == {"freq_hz", "n", "group", "radial_fraction", "ring_freq_hz"}
+    assert out["method"] == method and out["mass"] == "lumped"

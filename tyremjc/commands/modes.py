@@ -69,13 +69,13 @@ _RESERVED_KEYS = frozenset({"modes", "belt", "m", "method", "params"})
 _METHODS: dict[str, tuple[MethodFunc, str]] = {}
 
 # Methods announced but not built yet: a clear error instead of "unknown".
-PLANNED_METHODS = {
-    "transition": "MuJoCo linearisation with mjd_transitionFD",
-    "inverse": "MuJoCo mass matrix and finite-difference stiffness from mj_inverse",
-}
+PLANNED_METHODS: dict[str, str] = {}
 # Modules that register methods; imported on first need, so that `fe` never pays for
 # importing mujoco. Example entry: {"transition": "tyremjc.modal"}.
-AUTOLOAD_MODULES: dict[str, str] = {}
+AUTOLOAD_MODULES: dict[str, str] = {
+    "transition": "tyremjc.commands._mujoco_modes",
+    "inverse": "tyremjc.commands._mujoco_modes",
+}
 
 
 def register_method(name: str, func: MethodFunc, *, help: str) -> None:  # noqa: A002
@@ -175,7 +175,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--solver",
         default="dense",
         metavar="{dense,sparse,banded,bloch}",
-        help="fe: eigen-solver (default dense; banded needs --mass lumped, sparse needs --n-modes)",
+        help="fe: eigen-solver (default dense; banded needs --mass lumped, sparse needs "
+        "--n-modes); transition: auto, eig (full A) or reduced (velocity rows of A)",
     )
     p.add_argument(
         "--n-modes",
