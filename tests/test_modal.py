@@ -5,6 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 import pytest
+import scipy.linalg
 
 from tyremjc import fe
 from tyremjc import modal
@@ -84,8 +85,37 @@ def test_damping_ratios(params):
     # The explicit Euler map inverts exactly for modal (stiffness-proportional) damping.
     np.testing.assert_allclose(transition.omega, inverse.omega, rtol=_METHOD_RTOL)
     np.testing.assert_allclose(transition.damping_ratio, inverse.damping_ratio, rtol=1e-5)
-    with pytest.raises(ValueError, match="undamped"):
-        modal.modal_analysis(model, params, config, method="transition", solver="reduced")
+    for solver in ("dense", "circulant"):
+        other = modal.modal_analysis(model, params, config, method="transition", solver=solver)
+        np.testing.assert_allclose(other.omega, inverse.omega, rtol=_METHOD_RTOL)
+        np.testing.assert_allclose(other.damping_ratio, inverse.damping_ratio, rtol=1e-5)
+
+
+@pytest.mark.parametrize("method", ["transition", "inverse"])
+def test_circulant_solver_equals_dense(method, params):
+    config = TyreModelConfig(belt="beamstring", m=32, scene=False)
+    model = build_model(params, config)
+    dense = modal.modal_analysis(model, params, config, method=method, solver="dense")
+    circ = modal.modal_analysis(model, params, config, method=method, solver="circulant")
+    np.testing.assert_allclose(circ.freq_hz, dense.freq_hz, rtol=1e-9)
+    np.testing.assert_array_equal(circ.table.n, dense.table.n)
+    np.testing.assert_array_equal(circ.table.group, dense.table.group)
+    # Mass-normalised shapes.
+    lin = circ.linearization
+    gram = circ.shapes @ lin.mass @ circ.shapes.T
+    np.testing.assert_allclose(gram, np.eye(len(gram)), atol=1e-9)
+
+
+def test_circulant_solver_refuses_a_non_uniform_belt(params):
+    config = TyreModelConfig(belt="beam", m=16, scene=False)
+    model = build_model(params, config)
+    model.jnt_stiffness[0] *= 2.0  # one stiffer sidewall spring breaks the symmetry
+    with pytest.raises(ValueError, match="block-circulant"):
+        modal.modal_analysis(model, params, config, method="inverse", solver="circulant")
+    auto = modal.modal_analysis(model, params, config, method="inverse")
+    lin = auto.linearization
+    w = np.sqrt(scipy.linalg.eigh(lin.stiffness, lin.mass, eigvals_only=True))
+    np.testing.assert_allclose(np.sort(auto.omega), np.sort(w), rtol=1e-9)
 
 
 def test_beamstring_m128_radial_modes_near_ring(params):

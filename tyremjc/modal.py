@@ -44,6 +44,7 @@ import enum
 import mujoco
 import numpy as np
 import scipy.linalg
+import scipy.sparse
 
 from tyremjc import modeid
 from tyremjc.elements import Belt
@@ -61,8 +62,10 @@ __all__ = [
     "modal_analysis",
 ]
 
-# Above this many DOFs the transition method uses the reduced (nv x nv) eigenproblem.
+# solver="auto" with method="transition": the full eigenproblem of A up to this many DOFs
+# (when the matrices are not block-circulant).
 _FULL_EIG_MAX_NV = 300
+_SOLVERS = ("auto", "eig", "reduced", "dense", "circulant")
 # Relative gap below which eigenvalues are treated as one cluster (degenerate pairs).
 _CLUSTER_RTOL = 1e-7
 
@@ -264,29 +267,97 @@ def _clusters(values: np.ndarray, rtol: float) -> list[np.ndarray]:
     return out
 
 
-def _modes_from_transition(
-    lin: Linearization, *, solver: str
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _matrices_from_transition(lin: Linearization) -> tuple[np.ndarray, np.ndarray]:
+    """K and C from the velocity rows of the explicit Euler map.
+
+    v' = v + h M^-1 (-K q - C v), so dv'/dq = -h M^-1 K and dv'/dv = I - h M^-1 C.
+    """
     a = lin.transition
     nv = lin.mass.shape[0]
     h = lin.timestep
-    if solver == "auto":
-        solver = "eig" if nv <= _FULL_EIG_MAX_NV else "reduced"
-    if solver == "reduced":
-        # Undamped semi-implicit Euler: dv'/dq = -h M^-1 K, dv'/dv = I (no damping).
-        gq = a[nv : 2 * nv, :nv] / h  # = -M^-1 K
-        gv = (a[nv : 2 * nv, nv : 2 * nv] - np.eye(nv)) / h
-        if np.abs(gv).max() * h > 1e-9:
-            raise ValueError(
-                "solver='reduced' needs an undamped model; use solver='eig' with damping."
-            )
-        stiffness = lin.mass @ (-gq)
-        stiffness = 0.5 * (stiffness + stiffness.T)
-        w2, vec = scipy.linalg.eigh(stiffness, lin.mass)
-        omega = np.sqrt(np.clip(w2, 0.0, None))
-        return omega, np.zeros_like(omega), vec.T
-    if solver != "eig":
-        raise ValueError(f"solver must be 'auto', 'eig' or 'reduced', got {solver!r}.")
+    stiffness = -lin.mass @ (a[nv : 2 * nv, :nv] / h)
+    damping = -lin.mass @ ((a[nv : 2 * nv, nv : 2 * nv] - np.eye(nv)) / h)
+    return 0.5 * (stiffness + stiffness.T), 0.5 * (damping + damping.T)
+
+
+def _modes_from_matrices(
+    stiffness: np.ndarray, damping: np.ndarray, mass: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Generalized symmetric eigenproblem; damping ratios by modal projection."""
+    w2, vec = scipy.linalg.eigh(stiffness, mass)
+    omega = np.sqrt(np.clip(w2, 0.0, None))
+    # Modal damping phi^T C phi / (2 omega): exact for damping the modes diagonalise
+    # (stiffness-proportional), first order otherwise.
+    c_modal = np.sum(vec * (damping @ vec), axis=0)
+    zeta = np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0)
+    return omega, zeta, vec.T
+
+
+def _circulant_blocks(
+    matrix: np.ndarray, m: int, a: int, scale: float, *, rtol: float = 1e-9
+) -> np.ndarray | None:
+    """First block row (m, a, a) of a block-circulant matrix, or None if it is not one.
+
+    Entries may deviate from block-circulant by rtol * scale (finite-difference noise).
+    """
+    blocks = matrix[:a].reshape(a, m, a).transpose(1, 0, 2)
+    shift = (np.arange(m)[None, :] - np.arange(m)[:, None]) % m
+    rebuilt = blocks[shift].transpose(0, 2, 1, 3).reshape(m * a, m * a)
+    if np.abs(rebuilt - matrix).max() > rtol * scale:
+        return None
+    return blocks
+
+
+def _circulant_modes(
+    stiffness: np.ndarray, damping: np.ndarray, mass: np.ndarray, m: int, a: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Modes of block-circulant K, C, M by the DFT: an a x a problem per n.
+
+    The belt on a fixed rim is rotationally periodic in polar node coordinates, so its
+    matrices are block-circulant; a mode q_k = Re(phi e^{i 2 pi n k / m}) then solves
+    K(n) phi = w^2 M(n) phi with K(n) = sum_d K_{0d} e^{i 2 pi n d / m}. Exact, with pure
+    harmonic shapes, in O(m a^3) instead of O((m a)^3).
+
+    Returns:
+        (omega, zeta, shapes) as :func:`_modes_from_matrices`, or None if a matrix is not
+        block-circulant (a non-uniform state).
+    """
+    k_max, m_max = float(np.abs(stiffness).max()), float(np.abs(mass).max())
+    # Damping is compared on the scale of critical damping, so that an undamped model's
+    # finite-difference noise does not count.
+    c_scale = max(float(np.abs(damping).max()), np.sqrt(k_max * m_max))
+    blocks = [
+        _circulant_blocks(x, m, a, scale)
+        for x, scale in ((stiffness, k_max), (damping, c_scale), (mass, m_max))
+    ]
+    if any(b is None for b in blocks):
+        return None
+    k_b, c_b, m_b = blocks
+    nodes = np.arange(m)
+    omegas, zetas, shapes = [], [], []
+    for n in range(m // 2 + 1):
+        phase = np.exp(2j * np.pi * n * nodes / m)
+        k_n, c_n, m_n = (np.tensordot(phase, b, axes=(0, 0)) for b in (k_b, c_b, m_b))
+        k_n, c_n, m_n = (0.5 * (x + x.conj().T) for x in (k_n, c_n, m_n))
+        w2, phi = scipy.linalg.eigh(k_n, m_n)
+        for j in range(a):
+            wave = np.outer(phase, phi[:, j]).reshape(-1)
+            parts = [wave.real] if n in (0, m // 2) else [wave.real, wave.imag]
+            omega = float(np.sqrt(max(w2[j], 0.0)))
+            c_modal = float(np.real(phi[:, j].conj() @ c_n @ phi[:, j]))
+            for part in parts:
+                norm = np.sqrt(part @ mass @ part)
+                shapes.append(part / norm)
+                omegas.append(omega)
+                zetas.append(c_modal / (2.0 * omega) if omega > 0 else 0.0)
+    order = np.argsort(omegas, kind="stable")
+    return np.array(omegas)[order], np.array(zetas)[order], np.array(shapes)[order]
+
+
+def _modes_from_transition_eig(lin: Linearization) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    a = lin.transition
+    nv = lin.mass.shape[0]
+    h = lin.timestep
     lam, vec = scipy.linalg.eig(a[: 2 * nv, : 2 * nv])
     # Keep one of each conjugate pair (Im >= 0), and real eigenvalues near 1 (zero modes).
     # Explicit map of a mode: |lambda|^2 = 1 - h c, 2 Re(lambda) = 2 - h^2 w^2 - h c.
@@ -316,15 +387,6 @@ def _modes_from_transition(
     return omega, zeta, shapes.T
 
 
-def _modes_from_inverse(lin: Linearization) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    w2, vec = scipy.linalg.eigh(lin.stiffness, lin.mass)
-    omega = np.sqrt(np.clip(w2, 0.0, None))
-    # Modal damping ratios from C projected on the (mass-normalised) modes.
-    c_modal = np.sum(vec * (lin.damping @ vec), axis=0)
-    zeta = np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0)
-    return omega, zeta, vec.T
-
-
 def modal_analysis(
     model: mujoco.MjModel,
     params: TyreParams,
@@ -344,8 +406,12 @@ def modal_analysis(
         method: ``transition`` (mjd_transitionFD) or ``inverse`` (mjd_inverseFD).
         qpos: Linearisation point (e.g. the inflated state); qpos0 if None.
         eps: Finite-difference step [m, rad].
-        solver: For ``transition``: ``eig`` (full eigenproblem of A), ``reduced`` (velocity
-            rows of A, undamped only) or ``auto`` (eig up to 300 DOFs).
+        solver: ``eig`` (full eigenproblem of A; transition only), ``dense`` (or its alias
+            ``reduced``: the generalized symmetric eigenproblem of K and M, for transition
+            from the velocity rows of A), ``circulant`` (the same problem split by the DFT
+            into one a x a problem per modal number: exact for the belt's block-circulant
+            matrices, O(m a^3)), or ``auto``: circulant when the matrices are
+            block-circulant, else eig up to 300 DOFs (transition) or dense.
 
     Returns:
         The modes, sorted by frequency, with classification.
@@ -363,12 +429,36 @@ def modal_analysis(
     dofs = belt_dof_indices(model, config.m, a)
     if len(dofs) != model.nv:
         raise ValueError(f"expected {len(dofs)} belt DOFs, the model has nv = {model.nv}.")
+    if solver not in _SOLVERS:
+        raise ValueError(f"solver must be one of {_SOLVERS}, got {solver!r}.")
     if method is ModalMethod.TRANSITION:
         lin = linearize_transition(model, qpos, eps=eps)
-        omega, zeta, shapes = _modes_from_transition(lin, solver=solver)
+        stiffness, damping = _matrices_from_transition(lin)
     else:
+        if solver == "eig":
+            raise ValueError("solver='eig' (the full transition matrix) needs method='transition'.")
         lin = linearize_inverse(model, qpos, eps=eps)
-        omega, zeta, shapes = _modes_from_inverse(lin)
+        stiffness, damping = lin.stiffness, lin.damping
+    modes = None
+    cluster_rtol = modeid.DEFAULT_CLUSTER_RTOL
+    if solver in ("auto", "circulant"):
+        modes = _circulant_modes(stiffness, damping, lin.mass, config.m, a)
+        if modes is None and solver == "circulant":
+            raise ValueError(
+                "solver='circulant' needs block-circulant matrices (a uniform state of the "
+                "belt); use solver='dense'."
+            )
+        if modes is not None:
+            cluster_rtol = 0.0  # the shapes are pure harmonics already
+    if modes is None:
+        use_eig = solver == "eig" or (
+            solver == "auto" and method is ModalMethod.TRANSITION and model.nv <= _FULL_EIG_MAX_NV
+        )
+        if use_eig:
+            modes = _modes_from_transition_eig(lin)
+        else:
+            modes = _modes_from_matrices(stiffness, damping, lin.mass)
+    omega, zeta, shapes = modes
     # Reorder DOFs into node-major polar coordinates (identity for a fixed rim).
     shapes = shapes[:, dofs]
     table = modeid.identify_modes(
@@ -377,7 +467,9 @@ def modal_analysis(
         m=config.m,
         dofs_per_node=a,
         params=params,
-        mass=lin.mass[np.ix_(dofs, dofs)],
+        # Sparse: the fixed-rim mass is diagonal, and identify_modes applies it per cluster.
+        mass=scipy.sparse.csr_array(lin.mass[np.ix_(dofs, dofs)]),
+        cluster_rtol=cluster_rtol,
     )
     return ModalResult(
         method=method.value,
