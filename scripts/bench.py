@@ -1,4 +1,4 @@
-"""Benchmarks of tyremjc, one subcommand per subsystem (``fe`` now; ``modal``, ``sim`` later).
+"""Benchmarks of tyremjc, one subcommand per subsystem: ``fe``, ``modal``, ``sim``.
 
 ``fe`` times the eigen-solvers of tyremjc.fe on one belt for a range of m: ``dense``
 (scipy.linalg.eigh, generalized, all modes), ``sparse`` (eigsh shift-invert, the lowest
@@ -33,6 +33,7 @@ import time
 from collections.abc import Callable
 from collections.abc import Sequence
 
+import bench_modal  # scripts/bench_modal.py, next to this file
 import numpy as np
 import scipy
 
@@ -242,6 +243,30 @@ def _run_fe(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_modal(args: argparse.Namespace) -> int:
+    info = machine_info()
+    info["openblas_threads"] = os.environ.get("OPENBLAS_NUM_THREADS", "unset")
+    rows = bench_modal.bench_modal(args.belt, [int(v) for v in args.m.split(",")], args.repeat)
+    text = bench_modal.markdown(rows, info, args.belt)
+    print()
+    print(text)
+    if args.write:
+        write_section(
+            pathlib.Path(args.write),
+            text,
+            begin="<!-- bench:modal:begin -->",
+            end="<!-- bench:modal:end -->",
+        )
+        print(f"updated {args.write}")
+    return 0
+
+
+def _run_sim(args: argparse.Namespace) -> int:
+    import bench_sim  # scripts/bench_sim.py, next to this file
+
+    return bench_sim.main(args.rest)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -263,6 +288,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--write", metavar="FILE", help="update the fe section of this Markdown file")
     p.add_argument("--json", metavar="FILE", help="also write the raw results as JSON")
     p.set_defaults(run=_run_fe)
+    p = sub.add_parser("modal", help="MuJoCo modal pipeline vs a dense eigh of the same K, M")
+    bench_modal.add_arguments(p)
+    p.set_defaults(run=_run_modal)
+    p = sub.add_parser("sim", help="forward simulation speed: formulations and integrators")
+    p.add_argument("rest", nargs=argparse.REMAINDER, help="options of scripts/bench_sim.py")
+    p.set_defaults(run=_run_sim)
     args = parser.parse_args(argv)
     if args.bench == "fe":
         unknown = sorted(set(args.solvers) - set(FE_SOLVERS))

@@ -46,6 +46,7 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse
 
+from tyremjc import colored_fd
 from tyremjc import modeid
 from tyremjc.elements import Belt
 from tyremjc.model import RimMount
@@ -66,6 +67,8 @@ __all__ = [
 # (when the matrices are not block-circulant).
 _FULL_EIG_MAX_NV = 300
 _SOLVERS = ("auto", "eig", "reduced", "dense", "circulant")
+# fd="auto": mjd_transitionFD up to this many DOFs, coloured differences above.
+_COLORED_MIN_NV = 384
 # Relative gap below which eigenvalues are treated as one cluster (degenerate pairs).
 _CLUSTER_RTOL = 1e-7
 
@@ -96,7 +99,8 @@ class Linearization:
     Attributes:
         qpos: Linearisation point, shape (nq,) [m, rad].
         timestep: Integrator timestep h of the discrete map [s].
-        transition: Discrete map A, shape (2nv, 2nv) [-], or None (inverse method).
+        transition: Discrete map A, shape (2nv, 2nv) [-] (dense, or scipy.sparse from
+            coloured differences), or None (inverse method).
         stiffness: K = df/dq, shape (nv, nv) [N/m, ...], or None (transition method).
         damping: C = df/dv, shape (nv, nv) [N s/m, ...], or None.
         mass: Mass matrix from mj_fullM, shape (nv, nv) [kg, ...].
@@ -182,7 +186,12 @@ def _full_mass(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
 
 
 def linearize_transition(
-    model: mujoco.MjModel, qpos: np.ndarray | None = None, *, eps: float = 1e-6
+    model: mujoco.MjModel,
+    qpos: np.ndarray | None = None,
+    *,
+    eps: float = 1e-6,
+    centered: bool = True,
+    fd: str = "auto",
 ) -> Linearization:
     """Linearises one explicit semi-implicit Euler step with ``mjd_transitionFD``.
 
@@ -194,15 +203,26 @@ def linearize_transition(
         qpos: Linearisation point, shape (nq,); the reference shape (qpos0) if None.
         eps: Finite-difference step [m, rad]; the tendons are linear, so results hardly
             depend on it.
+        centered: Centred differences (default); forward differences take half the steps
+            and are exact (to round-off) for the linear tyre, but err by O(eps) for
+            non-linear springs.
+        fd: ``mujoco`` (``mjd_transitionFD``, one state coordinate at a time), ``colored``
+            (:mod:`tyremjc.colored_fd`: the same differences, columns without a common row
+            perturbed together; a sparse A), or ``auto``: colored above 384 DOFs.
 
     Returns:
         The linearisation with ``transition`` set.
     """
     with _Disabled(model, explicit_euler=True):
         data = _data_at(model, qpos)
-        nx = 2 * model.nv + model.na
-        a = np.zeros((nx, nx))
-        mujoco.mjd_transitionFD(model, data, eps, True, a, None, None, None)
+        if fd not in ("auto", "mujoco", "colored"):
+            raise ValueError(f"fd must be 'auto', 'mujoco' or 'colored', got {fd!r}.")
+        if fd == "colored" or (fd == "auto" and model.nv > _COLORED_MIN_NV and model.na == 0):
+            a = colored_fd.transition_colored(model, data, eps, centered=centered)
+        else:
+            nx = 2 * model.nv + model.na
+            a = np.zeros((nx, nx))
+            mujoco.mjd_transitionFD(model, data, eps, centered, a, None, None, None)
         mass = _full_mass(model, data)
     return Linearization(
         qpos=data.qpos.copy(),
@@ -275,8 +295,12 @@ def _matrices_from_transition(lin: Linearization) -> tuple[np.ndarray, np.ndarra
     a = lin.transition
     nv = lin.mass.shape[0]
     h = lin.timestep
-    stiffness = -lin.mass @ (a[nv : 2 * nv, :nv] / h)
-    damping = -lin.mass @ ((a[nv : 2 * nv, nv : 2 * nv] - np.eye(nv)) / h)
+    a_vq = a[nv : 2 * nv, :nv]
+    a_vv = a[nv : 2 * nv, nv : 2 * nv]
+    if scipy.sparse.issparse(a):
+        a_vq, a_vv = a_vq.toarray(), a_vv.toarray()
+    stiffness = -lin.mass @ (a_vq / h)
+    damping = -lin.mass @ ((a_vv - np.eye(nv)) / h)
     return 0.5 * (stiffness + stiffness.T), 0.5 * (damping + damping.T)
 
 
@@ -358,6 +382,8 @@ def _modes_from_transition_eig(lin: Linearization) -> tuple[np.ndarray, np.ndarr
     a = lin.transition
     nv = lin.mass.shape[0]
     h = lin.timestep
+    if scipy.sparse.issparse(a):
+        a = a.toarray()
     lam, vec = scipy.linalg.eig(a[: 2 * nv, : 2 * nv])
     # Keep one of each conjugate pair (Im >= 0), and real eigenvalues near 1 (zero modes).
     # Explicit map of a mode: |lambda|^2 = 1 - h c, 2 Re(lambda) = 2 - h^2 w^2 - h c.
@@ -396,6 +422,8 @@ def modal_analysis(
     qpos: np.ndarray | None = None,
     eps: float = 1e-6,
     solver: str = "auto",
+    centered: bool = True,
+    fd: str = "auto",
 ) -> ModalResult:
     """Modal frequencies and shapes of a generated tyre on a fixed rim.
 
@@ -412,6 +440,9 @@ def modal_analysis(
             into one a x a problem per modal number: exact for the belt's block-circulant
             matrices, O(m a^3)), or ``auto``: circulant when the matrices are
             block-circulant, else eig up to 300 DOFs (transition) or dense.
+        centered: For ``transition``: centred (default) or forward differences.
+        fd: For ``transition``: ``mujoco``, ``colored`` or ``auto`` (see
+            :func:`linearize_transition`).
 
     Returns:
         The modes, sorted by frequency, with classification.
@@ -432,7 +463,7 @@ def modal_analysis(
     if solver not in _SOLVERS:
         raise ValueError(f"solver must be one of {_SOLVERS}, got {solver!r}.")
     if method is ModalMethod.TRANSITION:
-        lin = linearize_transition(model, qpos, eps=eps)
+        lin = linearize_transition(model, qpos, eps=eps, centered=centered, fd=fd)
         stiffness, damping = _matrices_from_transition(lin)
     else:
         if solver == "eig":
