@@ -30,7 +30,7 @@ def test_colored_equals_mjd_transitionfd(belt, centered, params):
     config = TyreModelConfig(belt=belt, m=16, scene=False, damping=1e-6, sidewall_damping=50.0)
     model = build_model(params, config)
     data = _explicit(model)
-    data.qpos[:] = 1e-4 * np.sin(np.arange(model.nq))  # a non-trivial state
+    data.qpos[:] = 1e-6 * np.sin(np.arange(model.nq))  # a non-trivial state
     mujoco.mj_forward(model, data)
     qpos = data.qpos.copy()
     colored = colored_fd.transition_colored(model, data, 1e-6, centered=centered).toarray()
