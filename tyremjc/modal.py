@@ -299,8 +299,9 @@ def _matrices_from_transition(lin: Linearization) -> tuple[np.ndarray, np.ndarra
     a_vv = a[nv : 2 * nv, nv : 2 * nv]
     if scipy.sparse.issparse(a):
         a_vq, a_vv = a_vq.toarray(), a_vv.toarray()
-    stiffness = -lin.mass @ (a_vq / h)
-    damping = -lin.mass @ ((a_vv - np.eye(nv)) / h)
+    mass = scipy.sparse.csr_array(lin.mass)  # diagonal for a fixed rim: cheap products
+    stiffness = -np.asarray(mass @ a_vq) / h
+    damping = -np.asarray(mass @ (a_vv - np.eye(nv))) / h
     return 0.5 * (stiffness + stiffness.T), 0.5 * (damping + damping.T)
 
 
@@ -357,6 +358,7 @@ def _circulant_modes(
     if any(b is None for b in blocks):
         return None
     k_b, c_b, m_b = blocks
+    mass_sparse = scipy.sparse.csr_array(mass)
     nodes = np.arange(m)
     omegas, zetas, shapes = [], [], []
     for n in range(m // 2 + 1):
@@ -370,7 +372,7 @@ def _circulant_modes(
             omega = float(np.sqrt(max(w2[j], 0.0)))
             c_modal = float(np.real(phi[:, j].conj() @ c_n @ phi[:, j]))
             for part in parts:
-                norm = np.sqrt(part @ mass @ part)
+                norm = np.sqrt(part @ (mass_sparse @ part))
                 shapes.append(part / norm)
                 omegas.append(omega)
                 zetas.append(c_modal / (2.0 * omega) if omega > 0 else 0.0)
