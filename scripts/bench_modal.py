@@ -123,6 +123,21 @@ def markdown(rows: list[dict], info: dict, belt: str) -> str:
             f"{r['ratio_colored']:.2f} | {r['pipeline_colored_dense']:.3f} | "
             f"{r['ratio_colored_dense']:.2f} | {r['colored_vs_transitionFD']:.0e} |"
         )
+    lines.append("")
+    for r in rows:
+        if r["m"] in (256, 1024):
+            lines.append(
+                f"- m = {r['m']}: the default pipeline (coloured differences above 384 DOFs, "
+                f"DFT solver) takes {r['pipeline_colored']:.2f} s, {r['ratio_colored']:.2f}x "
+                f"the dense eigh of the same K, M ({r['eigh_limit']:.2f} s); with "
+                f"`mjd_transitionFD` {r['ratio_transitionFD']:.2f}x; build + compile "
+                f"{r['build'] + r['compile']:.3f} s."
+            )
+    lines.append(
+        "- `mjd_transitionFD` perturbs one coordinate at a time (4 nv steps, O(nv^2)); the "
+        "coloured differences need about 8 a steps whatever m, so the linearisation stops "
+        "being the bottleneck. Both give the same frequencies (`agree`)."
+    )
     return "\n".join(lines) + "\n"
 
 
