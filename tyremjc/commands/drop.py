@@ -1,0 +1,213 @@
+"""``tyremjc drop``: drop the tyre onto the floor and report the impact and the rest state.
+
+Prints a short summary, or with ``--json`` one JSON object whose keys include
+``peak_force_n, max_deflection_m, static_deflection_m, contact_length_m, settled,
+sim_time_s, wall_time_s`` (see :meth:`tyremjc.drop.DropResult.summary`). ``--out DIR``
+also writes the time series (NPZ and CSV), the summary and the parameters; ``--video PATH``
+renders the drop (needs :mod:`tyremjc.render`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+
+from tyremjc import drop
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.commands import params_from_args
+from tyremjc.commands import print_json
+from tyremjc.drop import DropOptions
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    d = DropOptions()
+    p = sub.add_parser(
+        "drop",
+        help="drop the tyre onto the floor (peak force, deflection, contact patch)",
+        description="Drop the tyre on a rim (own mass and inertia, optional constant axle "
+        "load) onto the floor under gravity; simulate until rest or --duration and report "
+        "peak ground force, maximum and static deflection, bounces and the contact patch.",
+    )
+    p.add_argument(
+        "--height",
+        type=float,
+        default=d.height,
+        help=f"tread clearance above the floor at release [m] (default {d.height})",
+    )
+    p.add_argument(
+        "--rim-mass", type=float, default=d.rim_mass, help=f"rim mass [kg] (default {d.rim_mass})"
+    )
+    p.add_argument(
+        "--rim-inertia",
+        type=float,
+        default=d.rim_inertia,
+        help=f"rim inertia about the axle [kg m^2] (default {d.rim_inertia})",
+    )
+    p.add_argument(
+        "--load-n",
+        type=float,
+        default=d.axle_load,
+        help=f"extra constant downward axle load [N] (default {d.axle_load:g})",
+    )
+    p.add_argument(
+        "--mount",
+        choices=("free", "rig"),
+        default=d.mount.value,
+        help="rim mount: free joint or vertical rig (default free)",
+    )
+    add_belt_arguments(p, belt=d.belt.value, m=d.m)
+    add_params_argument(p)
+    p.add_argument(
+        "--duration",
+        type=float,
+        default=d.duration,
+        help=f"simulated time limit [s] (default {d.duration})",
+    )
+    p.add_argument(
+        "--sidewall-damping",
+        type=float,
+        default=d.sidewall_damping,
+        help=f"sidewall damping [N s/m^2] (default {d.sidewall_damping:g})",
+    )
+    p.add_argument(
+        "--damping",
+        type=float,
+        default=d.damping,
+        help=f"stiffness-proportional damping beta [s] (default {d.damping:g})",
+    )
+    p.add_argument(
+        "--timestep",
+        type=float,
+        default=None,
+        help="timestep [s] (default: half the explicit stability limit)",
+    )
+    p.add_argument("--video", metavar="PATH", default=None, help="render the drop to a video")
+    p.add_argument("--video-fps", type=float, default=30.0, help="video frame rate (default 30)")
+    p.add_argument(
+        "--video-speed",
+        type=float,
+        default=0.1,
+        help="playback speed relative to real time (default 0.1: ten times slower)",
+    )
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--out", metavar="DIR", default=None, help="write time series and summary")
+    p.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+    p.set_defaults(run=run)
+
+
+def _render_module():
+    """Returns tyremjc.render, or raises ValueError if video rendering is not available."""
+    try:
+        from tyremjc import render
+    except ImportError as e:
+        raise ValueError(
+            f"video rendering is not available (tyremjc.render cannot be imported: {e}); "
+            "run without --video."
+        ) from e
+    missing = [f for f in ("render_trajectory", "write_video") if not hasattr(render, f)]
+    if missing:
+        raise ValueError(
+            f"video rendering is not available (tyremjc.render lacks {', '.join(missing)}); "
+            "run without --video."
+        )
+    return render
+
+
+def options_from_args(args: argparse.Namespace) -> DropOptions:
+    """The :class:`tyremjc.drop.DropOptions` of the command line."""
+    qpos_interval = None
+    if args.video:
+        if not args.video_fps > 0:
+            raise ValueError(f"--video-fps must be > 0, got {args.video_fps!r}.")
+        if not args.video_speed > 0:
+            raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
+        qpos_interval = args.video_speed / args.video_fps
+    return DropOptions(
+        height=args.height,
+        rim_mass=args.rim_mass,
+        rim_inertia=args.rim_inertia,
+        axle_load=args.load_n,
+        mount=args.mount,
+        belt=args.belt,
+        m=args.m,
+        duration=args.duration,
+        sidewall_damping=args.sidewall_damping,
+        damping=args.damping,
+        timestep=args.timestep,
+        qpos_interval=qpos_interval,
+    )
+
+
+def file_stem(options: DropOptions) -> str:
+    """Deterministic output name encoding the inputs, e.g. ``drop_beamstring_m64_free_...``."""
+    return (
+        f"drop_{options.belt.value}_m{options.m}_{options.mount.value}"
+        f"_h{options.height * 1e3:g}mm_rim{options.rim_mass:g}kg_load{options.axle_load:g}N"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    params = params_from_args(args)
+    options = options_from_args(args)
+    render = _render_module() if args.video else None
+    progress = sys.stderr.isatty() if args.progress is None else args.progress
+    result = drop.drop_test(params, options, progress=progress)
+    summary = result.summary()
+    if args.out:
+        out = pathlib.Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        stem = file_stem(options)
+        result.save_npz(out / f"{stem}.npz")
+        result.save_csv(out / f"{stem}.csv")
+        (out / f"{stem}_summary.json").write_text(
+            json.dumps({**summary, "options": options.to_dict()}, indent=2) + "\n"
+        )
+        (out / "params.json").write_text(json.dumps(params.to_dict(), indent=2) + "\n")
+        summary["out"] = str(out)
+    if render is not None:
+        model = drop.drop_model(params, options)
+        frames = render.render_trajectory(
+            model, result.qpos, result.qpos_time, args.video_fps, args.video_speed
+        )
+        render.write_video(args.video, frames, args.video_fps)
+        summary["video"] = str(args.video)
+    if args.json:
+        print_json(summary)
+        return 0
+    print(
+        f"drop: {options.belt.value}, m = {options.m}, {options.mount.value} rim "
+        f"{options.rim_mass:g} kg + {options.axle_load:g} N from {options.height * 1e3:g} mm"
+    )
+    rows = [
+        ("peak ground force", f"{result.peak_force:.1f} N"),
+        ("max deflection", f"{result.max_deflection * 1e3:.3f} mm"),
+        ("static deflection", f"{result.static_deflection * 1e3:.3f} mm"),
+        ("contact length", f"{result.contact_length * 1e3:.1f} mm"),
+        ("bounces", f"{result.bounce_count}"),
+        (
+            "settled",
+            f"{'yes' if result.settled else 'no'} (t = {result.settle_time:.3f} s)",
+        ),
+        (
+            "simulated / wall",
+            f"{result.sim_time:.3f} s / {result.wall_time:.2f} s "
+            f"({result.steps} steps, {result.steps_per_second:.0f} steps/s)",
+        ),
+    ]
+    for name, value in rows:
+        print(f"  {name:<18} {value}")
+    if "out" in summary:
+        print(f"  wrote {summary['out']}/{file_stem(options)}.*")
+    if "video" in summary:
+        print(f"  wrote {summary['video']}")
+    return 0
