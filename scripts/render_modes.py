@@ -1,7 +1,7 @@
 """README images: a mosaic of the first modes of the beam+string tyre, as GIF and PNG.
 
-Computes the modes of the MuJoCo tyre on a fixed rim (mjd_transitionFD) and renders the
-first --count of them, tiled --columns wide, each tile labelled with its modal number n,
+Computes the modes of the MuJoCo tyre on a fixed rim (mjd_transitionFD) and renders
+the --modes selected, tiled --columns wide, each tile labelled with its modal number n,
 group and frequency. The motion is exaggerated (the largest belt displacement is
 --amplitude times the radius R) and slowed (--period seconds of video per cycle), as the
 caption strip says. Writes, under --out:
@@ -11,7 +11,7 @@ caption strip says. Writes, under --out:
   modes_mosaic.json  the rendered modes (index, n, group, frequency), settings, parameters
 
 Usage:
-  python scripts/render_modes.py [--params FILE] [--belt BELT] [-m M] [--count N]
+  python scripts/render_modes.py [--params FILE] [--belt BELT] [-m M] [--modes SPEC]
       [--columns C] [--tile-width W] [--tile-height H] [--duration S] [--period S]
       [--fps F] [--amplitude A] [--out DIR]
 
@@ -42,7 +42,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--params", metavar="FILE", help="parameter file (.json/.toml, SI)")
     parser.add_argument("--belt", default="beamstring", choices=("truss", "beam", "beamstring"))
     parser.add_argument("-m", dest="m", type=int, default=64, help="belt elements (even)")
-    parser.add_argument("--count", type=int, default=8, help="number of modes (first N)")
+    parser.add_argument(
+        "--modes",
+        default="n0r,n1r,n2r,n3r,n4r,n5r,n0t,n1t",
+        help="modes to show (render.parse_modes: '1-8', or n<N><group> items; default the "
+        "lowest radial modes n = 0..5 and the first two tangential ones, one of each pair)",
+    )
     parser.add_argument("--columns", type=int, default=4, help="tiles per row")
     parser.add_argument("--tile-width", type=int, default=200, help="tile width [px]")
     parser.add_argument("--tile-height", type=int, default=150, help="tile height [px]")
@@ -60,9 +65,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     config = TyreModelConfig(belt=args.belt, m=args.m)
     model = build_model(params, config)
     result = modal_analysis(model, params, config)
-    if not 1 <= args.count <= len(result.freq_hz):
-        parser.error(f"--count must be in [1, {len(result.freq_hz)}], got {args.count}.")
-    modes = list(range(args.count))
+    try:
+        modes = render.parse_modes(args.modes, result.table)
+    except ValueError as e:
+        parser.error(str(e))
     animation = render.ModeAnimation(
         amplitude=args.amplitude, period=args.period, duration=args.duration, fps=args.fps
     )

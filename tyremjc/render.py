@@ -861,6 +861,7 @@ def render_trajectory(
     *,
     options: RenderOptions = RenderOptions(),  # noqa: B008 (frozen)
     label: bool = True,
+    caption: str | None = None,
     progress: bool | str = False,
 ) -> np.ndarray:
     """Renders a recorded simulation in real time or slow motion.
@@ -873,6 +874,7 @@ def render_trajectory(
         speed: Simulated seconds per video second [-] (1 real time, 0.1 ten times slower).
         options: Render settings (default: floor shown, camera tracking the rim).
         label: Draw the simulated time and the speed.
+        caption: A second line of text under the label (e.g. a displacement magnification).
         progress: Show a tqdm progress bar on stderr; a string is its label.
 
     Returns:
@@ -887,7 +889,7 @@ def render_trajectory(
         raise ValueError(f"times must have shape ({qpos.shape[0]},), got {t.shape}.")
     wanted, pick = trajectory_frame_times(t, fps, speed)
     frames = np.empty((len(pick), options.height, options.width, 3), np.uint8)
-    speed_text = "real time" if speed == 1 else f"{speed:g}x speed"
+    speed_text = "real time" if speed == 1 else f"{speed:.3g}x speed"
     px = _font_px(options.height)
     data = mujoco.MjData(model)
     bar = _progress(len(pick), progress, "frames")
@@ -899,7 +901,9 @@ def render_trajectory(
                 mujoco.mj_camlight(model, data)
                 frames[j] = renderer.render(data)
                 if label:
-                    _draw_text(frames[j], f"t = {wanted[j]:.3f} s  ({speed_text})", 2, 2, px)
+                    _draw_text(frames[j], f"t = {wanted[j]:.4g} s  ({speed_text})", 2, 2, px)
+                if caption:
+                    _draw_text(frames[j], caption, 2, 4 + px * 2, px)
                 if bar is not None:
                     bar.update()
     finally:

@@ -1,0 +1,174 @@
+"""``tyremjc demo``: the whole project end to end, into ``renders/demo/``.
+
+1. the analytical ring's modes (eq. 3);
+2. the MuJoCo beam+string tyre (m = 64, fixed rim): modes from ``mjd_transitionFD``
+   against the ring and the lumped FE twin;
+3. the dynamic inflation at 220 kPa with the string sidewall, and its video;
+4. a drop onto the ground, and its video;
+5. a mode animation (a mosaic of the lowest distinct modes).
+
+Prints a summary and writes ``summary.json`` with every number.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+import numpy as np
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "demo",
+        help="run the main job end to end (ring, MuJoCo modes, inflation, drop, videos)",
+        description=__doc__.split("\n\n")[0],
+    )
+    p.add_argument("--out", default=os.path.join("renders", "demo"), help="output folder")
+    p.add_argument("-m", dest="m", type=int, default=64, help="belt elements (default 64)")
+    p.add_argument("--no-video", action="store_true", help="skip the renders")
+    p.set_defaults(run=run)
+
+
+def _step(i: int, text: str) -> float:
+    print(f"\n[{i}/5] {text}", flush=True)
+    return time.perf_counter()
+
+
+def _done(start: float) -> float:
+    wall = time.perf_counter() - start
+    print(f"      ({wall:.1f} s)", flush=True)
+    return wall
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the demo."""
+    from tyremjc import drop
+    from tyremjc import fe
+    from tyremjc import inflation
+    from tyremjc import modal
+    from tyremjc import reference
+    from tyremjc.model import TyreModelConfig
+    from tyremjc.model import build_model
+    from tyremjc.params import TyreParams
+
+    out = args.out
+    os.makedirs(out, exist_ok=True)
+    params = TyreParams()
+    summary: dict = {"params": params.to_dict(), "m": args.m, "files": []}
+    t_all = time.perf_counter()
+
+    def write_json(name: str, obj: object) -> None:
+        path = os.path.join(out, name)
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(obj, f, indent=2)
+        summary["files"].append(path)
+
+    # 1. Ring.
+    start = _step(1, "analytical ring on elastic foundation (eq. 3), Table 1")
+    ring = reference.ring_modes(params, 10)
+    print("       n   radial [Hz]   tangential [Hz]")
+    for i in range(11):
+        print(f"      {i:2d}   {ring.freq_hz[i, 0]:10.2f}   {ring.freq_hz[i, 1]:14.2f}")
+    write_json("ring.json", {"modes": ring.to_records()})
+    summary["ring"] = {"radial_hz": ring.freq_hz[:, 0].tolist(), "wall_s": _done(start)}
+
+    # 2. MuJoCo modes.
+    start = _step(2, f"MuJoCo beam+string tyre, m = {args.m}, modes from mjd_transitionFD")
+    config = TyreModelConfig(belt="beamstring", m=args.m, rim="fixed")
+    model = build_model(params, config)
+    result = modal.modal_analysis(model, params, config, method="transition")
+    twin = fe.solve_modes(params, "beamstring", args.m, mass="lumped", solver="bloch")
+    twin_err = float(np.max(np.abs(result.freq_hz[1:] / twin.freq_hz[1:] - 1)))
+    ns, freq = result.table.by_group("radial")
+    n_show = min(11, len(ns))
+    ratio = freq[:n_show] / ring.freq_hz[:n_show, 0]
+    print("       n   MuJoCo [Hz]   ring [Hz]   ratio")
+    for n in range(n_show):
+        print(f"      {n:2d}   {freq[n]:10.2f}   {ring.freq_hz[n, 0]:9.2f}   {ratio[n]:.4f}")
+    print(f"      MuJoCo vs lumped FE twin: max relative difference {twin_err:.1e}")
+    write_json("modes.json", {"modes": result.to_records()})
+    summary["modes"] = {
+        "radial_hz": freq[:n_show].tolist(),
+        "ratio_to_ring": ratio.tolist(),
+        "max_rel_diff_fe_lumped": twin_err,
+        "wall_s": _done(start),
+    }
+
+    # 3. Inflation.
+    start = _step(3, "dynamic inflation to 220 kPa with the string sidewall (section 5)")
+    options = inflation.InflationOptions(m=args.m)
+    inflated = inflation.inflate(params, 220e3, options)
+    rec = inflated.to_dict()
+    print(
+        f"      L = {inflated.equilibrium_distance_m * 1e3:.3f} mm "
+        f"(deflection {inflated.radial_deflection_m * 1e3:+.3f} mm), k_r = "
+        f"{inflated.radial_stiffness:.4e} N/m^2 = {inflated.radial_stiffness / 1.929e6:.3f} x "
+        f"Table 1, settled in {inflated.settle_time_s * 1e3:.2f} ms"
+    )
+    write_json("inflation.json", rec)
+    summary["inflation"] = rec | {"wall_s": _done(start)}
+
+    # 4. Drop.
+    start = _step(4, "drop onto the ground (free rim, contact, gravity)")
+    drop_options = drop.DropOptions(m=args.m, qpos_interval=None if args.no_video else 2e-3)
+    dropped = drop.drop_test(params, drop_options, progress="drop")
+    summary_drop = {
+        "peak_force_n": dropped.peak_force,
+        "max_deflection_m": dropped.max_deflection,
+        "static_deflection_m": dropped.static_deflection,
+        "contact_length_m": dropped.contact_length,
+        "bounce_count": dropped.bounce_count,
+        "settled": dropped.settled,
+        "sim_time_s": dropped.sim_time,
+        "wall_time_s": dropped.wall_time,
+        "real_time_factor": dropped.real_time_factor,
+    }
+    print(
+        f"      peak force {dropped.peak_force:.0f} N, max deflection "
+        f"{dropped.max_deflection * 1e3:.2f} mm, static {dropped.static_deflection * 1e3:.2f} "
+        f"mm, contact length {dropped.contact_length * 1e3:.1f} mm, "
+        f"{'settled' if dropped.settled else 'not settled'} after {dropped.sim_time:.2f} s "
+        f"simulated ({dropped.real_time_factor:.2f}x real time)"
+    )
+    write_json("drop.json", summary_drop)
+    summary["drop"] = summary_drop | {"wall_s": _done(start)}
+
+    # 5. Videos.
+    start = _step(5, "renders (EGL): mode animation, inflation, drop")
+    if args.no_video:
+        print("      skipped (--no-video)")
+    else:
+        from tyremjc import render
+        from tyremjc import sim_videos
+        from tyremjc import video
+
+        render.check_gl()
+        picks = render.parse_modes("n0r,n1r,n2r,n3r,n4r,n5r,n0t,n1t", result.table)
+        frames = render.mode_mosaic(
+            model, result, picks, columns=4, animation=render.ModeAnimation(duration=2.0)
+        )
+        for name, frames_, fps in (
+            ("modes.mp4", frames, 30),
+            (
+                "inflation.mp4",
+                sim_videos.inflation_frames(params, 220e3, options)[0],
+                25,
+            ),
+            ("drop.mp4", sim_videos.drop_frames(dropped)[0], 25),
+        ):
+            path = os.path.join(out, name)
+            video.write_video(path, frames_, fps)
+            summary["files"].append(path)
+            print(f"      wrote {path} ({len(frames_)} frames)")
+    summary["video_wall_s"] = _done(start)
+
+    summary["total_wall_s"] = time.perf_counter() - t_all
+    write_json("summary.json", summary)
+    print(f"\nDone in {summary['total_wall_s']:.0f} s. Outputs in {out}/:")
+    for path in summary["files"]:
+        print(f"  {path}")
+    return 0
