@@ -1,0 +1,265 @@
+"""Tests of the drop test (tyremjc/drop.py) and ``tyremjc drop`` (tyremjc/commands/drop.py)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+
+import mujoco
+import numpy as np
+import pytest
+
+from tyremjc import _naming as names
+from tyremjc import cli
+from tyremjc import drop
+from tyremjc import elements
+from tyremjc import fe
+from tyremjc import statics
+from tyremjc.drop import DropOptions
+from tyremjc.errors import SimulationDivergedError
+from tyremjc.model import TreadParams
+from tyremjc.params import TyreParams
+
+# A small drop: m = 16 keeps it near 1 s of wall time; the rest is the default drop.
+_M = 16
+# With damping, the total energy (kinetic + springs + gravity + axle-load potential) may
+# only rise after the impact by what the soft contact returns: at most the work stored in
+# the contact penetration, below peak force x max penetration (about 4 J here). Measured:
+# about 1e-3 J. Stated bound: 0.02 J, a 4e-4 fraction of the 50 J dropped.
+_ENERGY_RISE_TOL_J = 0.02
+# Deepest tread penetration allowed: the default contact (timeconst 0.5 ms, impedance
+# 0.01 -> 0.95 over 0.3 mm) measured 0.48 mm at a 7.9 kN peak.
+_MAX_PENETRATION_M = 1.0e-3
+# Rest tolerance 1e-3 m/s leaves a residual vibration of the ~21 Hz wheel-hop mode of at
+# most v / omega = 8 um; the curve is interpolated between loads 250 N apart.
+_STATIC_DEFLECTION_ATOL_M = 2.0e-5
+
+
+@pytest.fixture(scope="module")
+def params() -> TyreParams:
+    return TyreParams()
+
+
+@pytest.fixture(scope="module")
+def result(params) -> drop.DropResult:
+    return drop.drop_test(params, DropOptions(m=_M))
+
+
+def test_default_drop_settles_and_is_finite(result):
+    assert result.settled
+    assert result.sim_time < 1.5
+    for name, series in result.series().items():
+        assert np.all(np.isfinite(series)), name
+    summary = result.summary()
+    for key, value in summary.items():
+        if isinstance(value, float):
+            assert np.isfinite(value), key
+    assert result.peak_force > result.static_load
+    assert result.max_deflection > result.static_deflection > 0
+    assert result.bounce_count >= 0
+
+
+def test_energy_does_not_rise_after_impact(result):
+    energy = result.total_energy
+    first = int(np.argmax(result.n_contacts > 0))
+    after = energy[first:]
+    rise = after - np.minimum.accumulate(after)
+    assert rise.max() < _ENERGY_RISE_TOL_J
+    # Before the impact the axle load drags the belt along, and the sidewall dampers take a
+    # little energy (about 0.2 J) out of its oscillation: no rise there either.
+    before = energy[: first + 1]
+    assert np.max(before - np.minimum.accumulate(before)) < _ENERGY_RISE_TOL_J
+    # And the drop dissipated the energy it fell: at least (weight + load) x height.
+    weight = (result.options.rim_mass + _belt_mass(result.params, _M)) * 9.81
+    fallen = (weight + result.options.axle_load) * result.options.height
+    assert energy[0] - energy[-1] > fallen
+
+
+def _belt_mass(params, m):
+    return m * elements.lumped_node_mass(params, "beamstring", m)[0]
+
+
+def test_tread_never_penetrates_too_deep(result):
+    assert result.penetration.max() < _MAX_PENETRATION_M
+    assert result.summary()["max_penetration_m"] == result.penetration.max()
+
+
+def test_static_state_carries_the_weight(result, params):
+    belt_weight = _belt_mass(params, _M) * 9.81
+    expected = result.static_load + belt_weight
+    # The residual wheel-hop vibration at the rest tolerance moves the ground force by a
+    # few newtons (8 um x 4e5 N/m).
+    assert result.footprint.sum() == pytest.approx(expected, abs=5.0)
+    # Free mount, symmetric drop: the footprint is mirror-symmetric about the axle.
+    mirror = {round(x, 9): f for x, f in zip(result.footprint_x, result.footprint, strict=True)}
+    for x, f in zip(result.footprint_x, result.footprint, strict=True):
+        if f > 0:
+            assert mirror[round(-x, 9)] == pytest.approx(f, rel=1e-6, abs=1e-6)
+    assert result.contact_length > 0
+    assert 0 < result.contact_point_length <= result.contact_length + 2 * result.params.radius
+
+
+def test_static_deflection_matches_load_deflection_curve(result, params):
+    curve = statics.load_deflection(
+        params, [1750.0, 2000.0, 2250.0, 2500.0], statics.StaticOptions(m=_M)
+    )
+    expected = curve.deflection_at(result.static_load)
+    assert result.static_deflection == pytest.approx(expected, abs=_STATIC_DEFLECTION_ATOL_M)
+
+
+def test_rig_mount_gives_the_same_rest_state(result, params):
+    rig = drop.drop_test(params, DropOptions(m=_M, mount="rig"))
+    assert rig.settled
+    assert rig.static_deflection == pytest.approx(
+        result.static_deflection, abs=_STATIC_DEFLECTION_ATOL_M
+    )
+
+
+def test_elastic_energy_is_the_fe_quadratic_form(params):
+    # Independent: 1/2 u^T K u with the finite-element twin's K over the belt coordinates
+    # (relative to the rim), and the gravity term from the body masses and heights.
+    options = DropOptions(m=_M)
+    model = drop.drop_model(params, options)
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(0)
+    qpos_idx = np.array(
+        [
+            model.jnt_qposadr[model.joint(names.node_joint_name(i, k)).id]
+            for i in range(_M)
+            for k in ("radial", "tangential", "rotation")
+        ]
+    )
+    u = rng.normal(scale=1e-3, size=qpos_idx.size)
+    data.qpos[qpos_idx] = u
+    mujoco.mj_forward(model, data)
+    k_fe = fe.stiffness_matrix(params, "beamstring", _M)
+    gravity = 9.81 * float(model.body_mass[1:] @ data.xipos[1:, 2])
+    elastic = float(data.energy[0]) - gravity
+    assert elastic == pytest.approx(0.5 * u @ k_fe @ u, rel=1e-9)
+
+
+def test_height_is_the_tread_clearance(params):
+    # Independent: the lowest capsule end in the compiled model, for m = 16 (a node at the
+    # bottom) and m = 10 (none there).
+    for m in (16, 10):
+        options = DropOptions(m=m, height=0.037)
+        model = drop.drop_model(params, options)
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        low = np.inf
+        for i in range(m):
+            g = model.geom(names.tread_geom_name(i)).id
+            half = model.geom_size[g, 1]
+            axis = data.geom_xmat[g].reshape(3, 3)[:, 2]
+            ends = data.geom_xpos[g] + np.outer([-half, half], axis)
+            low = min(low, ends[:, 2].min() - model.geom_size[g, 0])
+        assert low == pytest.approx(0.037, abs=1e-12)
+
+
+def test_bounce_counting():
+    assert drop._bounces(np.array([0, 0, 1, 1, 0, 1, 1], bool)) == 1
+    assert drop._bounces(np.array([0, 1, 0, 1, 0, 1], bool)) == 2
+    assert drop._bounces(np.array([1, 1, 0, 1], bool)) == 1
+    assert drop._bounces(np.array([0, 0, 0], bool)) == 0
+
+
+def test_save_npz_and_csv(result, tmp_path):
+    result.save_npz(tmp_path / "d.npz")
+    with np.load(tmp_path / "d.npz") as z:
+        np.testing.assert_array_equal(z["ground_force"], result.ground_force)
+        np.testing.assert_array_equal(z["footprint"], result.footprint)
+        assert json.loads(str(z["summary"]))["peak_force_n"] == result.peak_force
+    result.save_csv(tmp_path / "d.csv")
+    with open(tmp_path / "d.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0][:4] == ["time_s", "rim_height_m", "rim_velocity_m_per_s", "ground_force_N"]
+    assert len(rows) == len(result.time) + 1
+    assert float(rows[-1][3]) == result.ground_force[-1]
+
+
+def test_qpos_frames_for_video(params):
+    r = drop.drop_test(params, DropOptions(m=_M, duration=0.02, qpos_interval=0.005))
+    assert r.qpos.shape[1] == drop.drop_model(params, r.options).nq
+    assert r.qpos_time[-1] == pytest.approx(r.sim_time)
+    assert np.allclose(np.diff(r.qpos_time[:-1]), 0.005, rtol=0.05)
+
+
+def test_divergence_raises_with_time_and_advice(params):
+    options = DropOptions(m=_M, timestep=1e-3, tread=TreadParams(timeconst=0.01), duration=0.2)
+    with pytest.raises(SimulationDivergedError, match=r"diverged at t = 0\.0\d+ s") as e:
+        drop.drop_test(params, options)
+    message = str(e.value)
+    assert "DropOptions: timestep" in message and "sidewall_damping" in message
+
+
+@pytest.mark.parametrize(
+    ("changes", "error", "pattern"),
+    [
+        ({"height": -0.01}, ValueError, r"height must be in \[0, inf\)"),
+        ({"rim_mass": 0.0}, ValueError, r"rim_mass must be in \(0, inf\)"),
+        ({"rim_inertia": float("nan")}, ValueError, r"rim_inertia must be finite"),
+        ({"axle_load": -5.0}, ValueError, r"axle_load must be in \[0, inf\)"),
+        ({"mount": "fixed"}, ValueError, r"mount must be 'free' or 'rig'"),
+        ({"mount": "wobbly"}, ValueError, r"rim must be one of"),
+        ({"m": 15}, ValueError, r"m \(number of belt elements\) must be even"),
+        ({"belt": "rope"}, ValueError, r"belt must be one of"),
+        ({"duration": 0.0}, ValueError, r"duration must be in \(0, inf\)"),
+        ({"velocity_tol": -1.0}, ValueError, r"velocity_tol must be in \(0, inf\)"),
+        ({"settle_window": "1"}, TypeError, r"settle_window must be a real number"),
+        ({"tread": "soft"}, TypeError, r"tread must be a TreadParams"),
+        ({"timestep": 1e-3}, ValueError, r"tread\.timeconst .* must be >= 2 timesteps"),
+        ({"qpos_interval": 0.0}, ValueError, r"qpos_interval must be in \(0, inf\)"),
+    ],
+)
+def test_bad_options_name_the_parameter(changes, error, pattern):
+    with pytest.raises(error, match=pattern):
+        DropOptions(**changes)
+
+
+_REQUIRED_KEYS = {
+    "peak_force_n",
+    "max_deflection_m",
+    "static_deflection_m",
+    "contact_length_m",
+    "settled",
+    "sim_time_s",
+    "wall_time_s",
+}
+
+
+def test_cli_json_keys(capsys, tmp_path):
+    argv = ["drop", "-m", "16", "--duration", "0.05", "--json", "--out", str(tmp_path)]
+    assert cli.main(argv) == 0
+    out, _ = capsys.readouterr()
+    doc = json.loads(out)
+    assert _REQUIRED_KEYS <= set(doc)
+    assert {"bounce_count", "steps", "timestep_s", "real_time_factor"} <= set(doc)
+    assert doc["settled"] is False and doc["sim_time_s"] == pytest.approx(0.05, abs=1e-4)
+    stem = "drop_beamstring_m16_free_h20mm_rim10kg_load2000N"
+    for suffix in (".npz", ".csv", "_summary.json"):
+        assert (tmp_path / f"{stem}{suffix}").is_file()
+    assert json.loads((tmp_path / "params.json").read_text()) == TyreParams().to_dict()
+
+
+def test_cli_text_output(capsys):
+    assert cli.main(["drop", "-m", "16", "--duration", "0.03", "--load-n", "0"]) == 0
+    out, _ = capsys.readouterr()
+    assert "peak ground force" in out and "static deflection" in out
+
+
+def test_cli_bad_input_is_one_line(capsys):
+    assert cli.main(["drop", "-m", "16", "--rim-mass", "-1"]) == 2
+    _, err = capsys.readouterr()
+    assert err.strip() == "tyremjc drop: error: rim_mass must be in (0, inf), got -1.0."
+
+
+def test_cli_video_unavailable_is_a_clear_error(capsys, monkeypatch):
+    import tyremjc
+
+    monkeypatch.delattr(tyremjc, "render", raising=False)
+    monkeypatch.setitem(sys.modules, "tyremjc.render", None)  # import raises ImportError
+    argv = ["drop", "-m", "16", "--duration", "0.01", "--video", "x.mp4"]
+    assert cli.main(argv) == 2
+    _, err = capsys.readouterr()
+    assert "video rendering is not available" in err
