@@ -263,3 +263,30 @@ def test_cli_video_unavailable_is_a_clear_error(capsys, monkeypatch):
     assert cli.main(argv) == 2
     _, err = capsys.readouterr()
     assert "video rendering is not available" in err
+
+
+def _load_script(name: str):
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"_script_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_run_drop_test_script(tmp_path, capsys):
+    script = _load_script("run_drop_test")
+    argv = ["-m", "16", "--duration", "0.06", "--load-n", "500", "--out", str(tmp_path)]
+    assert script.main(argv) == 0
+    stem = "drop_beamstring_m16_free_h20mm_rim10kg_load500N"
+    doc = json.loads((tmp_path / f"{stem}_summary.json").read_text())
+    assert _REQUIRED_KEYS <= set(doc) and doc["options"]["axle_load"] == 500.0
+    # Pinned: the first impact of this small drop (m = 16, 10 kg + 500 N from 20 mm).
+    assert doc["peak_force_n"] == pytest.approx(3829.0, rel=0.02)
+    png = (tmp_path / f"{stem}.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+    with np.load(tmp_path / f"{stem}.npz") as z:
+        assert z["time"].shape == z["ground_force"].shape

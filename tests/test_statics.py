@@ -169,3 +169,28 @@ def test_bad_static_options(changes, pattern):
 def test_unsettled_load_step_raises(params):
     with pytest.raises(EquilibriumNotReachedError, match=r"did not settle .* raise max_time"):
         statics.load_deflection(params, [1000.0], statics.StaticOptions(m=16, max_time=0.005))
+
+
+@pytest.mark.slow
+def test_static_loading_script(tmp_path, capsys):
+    import importlib.util
+    import json
+    import pathlib
+    import sys
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / "static_loading.py"
+    spec = importlib.util.spec_from_file_location("_script_static_loading", path)
+    script = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = script
+    spec.loader.exec_module(script)
+    argv = ["--ms", "16", "--loads", "500", "1500", "500", "--point-ms", "32", "64"]
+    argv += ["--shape-m", "32", "--patch-m", "16", "--out", str(tmp_path)]
+    assert script.main(argv) == 0
+    for name in ("load_deflection", "point_load_check", "patch_vs_point"):
+        png = (tmp_path / f"static_{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+    doc = json.loads((tmp_path / "static_loading.json").read_text())
+    rows = {(r["curve"], r["m"]): r["error"] for r in doc["point_load"]}
+    # Pinned: the beam's discretisation error at m = 64 (docs/drop.md table).
+    assert rows["beam vs ring (P0 = 0)", 64] == pytest.approx(-1.037e-3, rel=1e-3)
+    assert doc["load_deflection"]["16"]["stiffness_n_per_m"] == pytest.approx(4.48e5, rel=0.02)

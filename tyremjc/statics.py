@@ -155,6 +155,8 @@ class LoadDeflection:
         ground_force: Total contact normal force at rest, shape (n,) [N].
         penetration: Deepest tread penetration at rest, shape (n,) [m].
         contact_length: Extent along x of the nodes in contact, shape (n,) [m].
+        contact_point_length: Extent along x of the force-carrying contact points (capsule
+            ends), shape (n,) [m].
         footprint: Contact normal force per belt node, shape (n, m) [N].
         node_x: Node x relative to the rim centre, shape (n, m) [m].
         radial_displacement: Belt radial displacements u_r (relative to the rim),
@@ -169,6 +171,7 @@ class LoadDeflection:
     ground_force: np.ndarray
     penetration: np.ndarray
     contact_length: np.ndarray
+    contact_point_length: np.ndarray
     footprint: np.ndarray
     node_x: np.ndarray
     radial_displacement: np.ndarray
@@ -206,14 +209,16 @@ class LoadDeflection:
                 "ground_force_n": float(g),
                 "penetration_m": float(p),
                 "contact_length_m": float(c),
+                "contact_point_length_m": float(cp),
                 "tangent_stiffness_n_per_m": float(k),
             }
-            for f, d, g, p, c, k in zip(
+            for f, d, g, p, c, cp, k in zip(
                 self.load,
                 self.deflection,
                 self.ground_force,
                 self.penetration,
                 self.contact_length,
+                self.contact_point_length,
                 tangent,
                 strict=True,
             )
@@ -291,7 +296,7 @@ def load_deflection(
     node_ids = [model.body(names.node_body_name(i)).id for i in range(m)]
     unloaded = params.radius + options.tread.radius
     weight = options.rim_mass * options.gravity
-    rows: dict[str, list] = {k: [] for k in ("d", "g", "p", "c", "f", "x", "u", "t")}
+    rows: dict[str, list] = {k: [] for k in ("d", "g", "p", "c", "cp", "f", "x", "u", "t")}
     start = _time.perf_counter()
     for load in loads:
         data.xfrc_applied[rim, 2] = -(load - weight)
@@ -320,6 +325,7 @@ def load_deflection(
         rows["g"].append(state.total_force)
         rows["p"].append(state.penetration)
         rows["c"].append(float(np.ptp(x[touching])) if np.any(touching) else 0.0)
+        rows["cp"].append(state.point_extent)
         rows["f"].append(state.node_force)
         rows["x"].append(x)
         rows["u"].append(data.qpos[radial].copy())
@@ -331,6 +337,7 @@ def load_deflection(
         ground_force=np.array(rows["g"]),
         penetration=np.array(rows["p"]),
         contact_length=np.array(rows["c"]),
+        contact_point_length=np.array(rows["cp"]),
         footprint=np.array(rows["f"]),
         node_x=np.array(rows["x"]),
         radial_displacement=np.array(rows["u"]),
