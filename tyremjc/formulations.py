@@ -1,0 +1,721 @@
+r"""Faster formulations of the generated tyre: what sets the stable step, and the levers.
+
+The exact model (:func:`tyremjc.model.build_spec`) is the lumped finite-element twin with
+every belt stiffness a tendon spring. Euler, implicit and implicitfast integrate that
+stiffness explicitly, so the step must satisfy :math:`h < 2/\omega_{\max}`. With Table 1
+and m = 64 the three modal groups of the beam+string belt peak at 8.8e3 (radial),
+7.7e4 (tangential, membrane) and 1.33e5 rad/s (rotation, the tiny rotary inertia
+:math:`\rho I\,ds` of the hinges); all three grow as m, the radial one as m^2. The
+formulation (``TyreModelConfig.formulation``) is a ``+``-joined list of levers, applied by
+:func:`apply` to the built spec; each lever and its cost is measured in
+``docs/performance.md``:
+
+``inextensible``
+    The membrane tendons are replaced by soft equality constraints holding each element's
+    axial strain :math:`(u_j - u_i)\cdot t` at zero (paper eq. 5, :math:`u_\theta' = -u_r`
+    in the limit), which MuJoCo's constraint solver treats implicitly. Element stiffness
+    is rebuilt as one axial tendon per element (``axial_iii``, stiffness 0, the equality's
+    subject) plus the eigen-tendons of the bending part alone (``bend_iii_kj``); the
+    string tendons are kept. Constraint ``solref = (2 h, 1)`` (the refsafe minimum) and a
+    constant impedance ``solimp = (0.999, 0.999, ...)``: the residual stretch under a force
+    is :math:`(1 - d)\,t_c^2` times its unconstrained acceleration, stiffer than the real
+    membrane for the low modes. Removes the tangential group; the radial modes rise by at
+    most 0.15 % (n = 1). The membrane's share of ``damping`` (beta EA/l) is dropped.
+``rotary=S``
+    The rotary inertia of the hinge DOFs is scaled by S. Cheap but costly: the rotation
+    group falls as :math:`1/\sqrt S` and the radial modes fall by about 0.04 % x S at n = 10.
+``relrot`` or ``relrot=S``
+    The hinge coordinate becomes the section rotation *relative to the mean chord rotation*
+    of the two adjacent elements, :math:`\psi_k = \varphi_k - \tfrac12(\beta_{k-1,k} +
+    \beta_{k,k+1})` with :math:`\beta = (v_j - v_i)/l`, and its inertia is scaled by S.
+    The change of coordinates is exact for the stiffness (the element tendons are rewritten
+    over the translations of nodes k-1..k+2 and the two hinges); only the rotary inertia is
+    now attached to :math:`\psi`, which smooth (low-n) deformations barely move, so S can
+    push the rotation group down to the radial band for about 0.005 % of accuracy. Without S,
+    S is chosen by :func:`relative_scale`. Cost: the tread capsules turn with
+    :math:`\psi`, not with the section, so they do not lie flat in the contact patch (the
+    drop's peak deflection changes by a few percent; see the benchmark).
+``hingedamp=B``
+    Joint damping :math:`c = B \cdot 8EI/l` on every hinge (implicit under all integrators),
+    which stabilises the rotation group beyond :math:`2/\omega` at the price of damping
+    the radial modes (zeta about 12 % at n = 10 for B = 5e-5 s).
+
+``fast`` is ``inextensible+relrot``. The ``discrete`` integrator (implicit in stiffness)
+is chosen with ``TyreModelConfig.integrator`` and changes only the automatic timestep here.
+
+Every formulation is block-circulant like the exact belt, so :func:`spectrum` solves it per
+wave number exactly (Bloch): its frequencies, the stable timestep of the explicit
+integrators (:func:`stable_timestep`) and the radial accuracy against the exact model
+(:func:`radial_errors`) cost O(m). :func:`model_modes` checks the MuJoCo model itself:
+MuJoCo's stiffness and mass (``mjd_inverseFD``) projected on the null space of the
+equality-constraint Jacobian.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+import scipy.linalg
+
+from tyremjc import _naming as names
+from tyremjc import elements
+from tyremjc import fe
+from tyremjc import modeid
+from tyremjc.params import TyreParams
+
+__all__ = [
+    "CONSTRAINT_IMPEDANCE",
+    "DISCRETE_ACCURACY",
+    "EXPLICIT_ACCURACY",
+    "Formulation",
+    "FormulationModes",
+    "FormulationSpectrum",
+    "PRESETS",
+    "RELROT_GAP",
+    "STABILITY_SAFETY",
+    "apply",
+    "axial_tendon_name",
+    "bending_tendon_name",
+    "hinge_stiffness",
+    "inextensible_equality_name",
+    "joint_to_polar",
+    "model_modes",
+    "parse",
+    "parse_formulation",
+    "radial_damping",
+    "radial_errors",
+    "relative_scale",
+    "spectrum",
+    "stable_timestep",
+    "timestep",
+]
+
+#: Named formulations and what they stand for.
+PRESETS = {"fast": "inextensible+relrot"}
+#: Constant impedance (solimp dmin = dmax) of the inextensibility constraints [-].
+CONSTRAINT_IMPEDANCE = 0.999
+#: Automatic timestep of the explicit-stiffness integrators: this share of the stable one.
+STABILITY_SAFETY = 0.75
+#: ... and at most this over omega of radial n = 10: semi-implicit Euler then advances that
+#: mode's phase by (omega h)^2 / 24 = 0.84 % too fast [-].
+EXPLICIT_ACCURACY = 0.45
+#: Automatic timestep of the ``discrete`` integrator, omega(n = 10) h [-]: its map acts like
+#: backward Euler on the resolved modes (frequency -0.9 %, numerical damping zeta = 10 %).
+DISCRETE_ACCURACY = 0.2
+#: Automatic ``relrot`` scale keeps the rotation group above this multiple of radial n = 10.
+RELROT_GAP = 4.5
+#: Highest radial modal number whose accuracy the formulations are held to [-].
+MODAL_N_MAX = 10
+
+_TOKENS = ("inextensible", "rotary=S", "relrot", "relrot=S", "hingedamp=B")
+_KINDS = ("radial", "tangential", "rotation")
+
+
+def axial_tendon_name(i: int) -> str:
+    """Axial-strain tendon of element i (``inextensible``), e.g. ``axial_007``."""
+    return f"axial_{i:03d}"
+
+
+def bending_tendon_name(i: int, j: int) -> str:
+    """Tendon j (eigenpair of the bending part) of element i (``inextensible``)."""
+    return f"bend_{i:03d}_k{j}"
+
+
+def inextensible_equality_name(i: int) -> str:
+    """Equality constraint holding the axial strain of element i at zero."""
+    return f"inext_{i:03d}"
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class Formulation:
+    """The levers of a formulation (see the module docstring).
+
+    Attributes:
+        inextensible: Membrane as soft equality constraints [-].
+        rotary_scale: Scale of the (absolute) hinge rotary inertia, >= 1, or None [-].
+        relative_rotation: Hinge coordinate relative to the mean chord rotation [-].
+        relative_scale: Inertia scale of the relative hinge coordinate, >= 1; None picks
+            :func:`relative_scale` [-].
+        hinge_damping: B of the hinge joint damping B * 8EI/l, >= 0 [s].
+    """
+
+    inextensible: bool = False
+    rotary_scale: float | None = None
+    relative_rotation: bool = False
+    relative_scale: float | None = None
+    hinge_damping: float = 0.0
+
+    def __post_init__(self) -> None:
+        """Validates the levers."""
+        for name in ("rotary_scale", "relative_scale"):
+            value = getattr(self, name)
+            if value is not None and not (math.isfinite(value) and value >= 1.0):
+                raise ValueError(f"{name} must be a finite number >= 1, got {value!r}.")
+        if self.rotary_scale is not None and self.relative_rotation:
+            raise ValueError("'rotary' and 'relrot' exclude each other; choose one.")
+        if self.relative_scale is not None and not self.relative_rotation:
+            raise ValueError("relative_scale needs relative_rotation=True.")
+        if not (math.isfinite(self.hinge_damping) and self.hinge_damping >= 0.0):
+            raise ValueError(f"hinge_damping must be in [0, inf) s, got {self.hinge_damping!r}.")
+
+    @property
+    def is_exact(self) -> bool:
+        """Whether no lever is set (the exact model)."""
+        return self == Formulation()
+
+    @property
+    def needs_rotation(self) -> bool:
+        """Whether a lever acts on the hinge DOFs (beam belts only)."""
+        return self.rotary_scale is not None or self.relative_rotation or self.hinge_damping > 0.0
+
+    def canonical(self) -> str:
+        """The canonical string, e.g. ``inextensible+relrot=200``; ``exact`` if none."""
+        parts = []
+        if self.inextensible:
+            parts.append("inextensible")
+        if self.rotary_scale is not None:
+            parts.append(f"rotary={self.rotary_scale:g}")
+        if self.relative_rotation:
+            parts.append(
+                "relrot" + ("" if self.relative_scale is None else f"={self.relative_scale:g}")
+            )
+        if self.hinge_damping > 0.0:
+            parts.append(f"hingedamp={self.hinge_damping:g}")
+        return "+".join(parts) or "exact"
+
+
+def _number(token: str, text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise ValueError(
+            f"formulation lever {token!r} needs a number after '=', got {text!r}."
+        ) from None
+
+
+def parse_formulation(value: str | Formulation) -> Formulation:
+    """Parses a formulation string (or passes a :class:`Formulation` through).
+
+    Args:
+        value: ``exact``, a preset (``fast``) or ``+``-joined levers: ``inextensible``,
+            ``rotary=S``, ``relrot``, ``relrot=S``, ``hingedamp=B``.
+
+    Returns:
+        The levers.
+
+    Raises:
+        TypeError: If value is not a string or Formulation.
+        ValueError: For an unknown or repeated lever, or a bad number.
+    """
+    if isinstance(value, Formulation):
+        return value
+    if not isinstance(value, str):
+        raise TypeError(f"formulation must be a string, got {value!r}.")
+    text = value.strip().lower()
+    text = PRESETS.get(text, text)
+    if text == "exact":
+        return Formulation()
+    fields: dict[str, object] = {}
+    for token in text.split("+"):
+        key, _, arg = token.strip().partition("=")
+        known = {"inextensible": "inextensible", "rotary": "rotary_scale"}
+        known |= {"relrot": "relative_rotation", "hingedamp": "hinge_damping"}
+        if key not in known:
+            raise ValueError(
+                f"unknown formulation lever {token.strip()!r} in {value!r}; valid: 'exact', "
+                f"the presets {sorted(PRESETS)}, or '+'-joined levers {list(_TOKENS)}."
+            )
+        if known[key] in fields:
+            raise ValueError(f"formulation lever {key!r} given twice in {value!r}.")
+        if key == "inextensible":
+            if arg:
+                raise ValueError(f"'inextensible' takes no value, got {token.strip()!r}.")
+            fields["inextensible"] = True
+        elif key == "relrot":
+            fields["relative_rotation"] = True
+            if arg:
+                fields["relative_scale"] = _number(token, arg)
+        elif not arg:
+            raise ValueError(f"formulation lever {key!r} needs a value, e.g. '{key}=16'.")
+        else:
+            fields[known[key]] = _number(token, arg)
+    return Formulation(**fields)
+
+
+def parse(value: str) -> str:
+    """Returns the canonical formulation string (see :func:`parse_formulation`)."""
+    return parse_formulation(value).canonical()
+
+
+def _config_formulation(config) -> Formulation:
+    return parse_formulation(config.formulation)
+
+
+def hinge_stiffness(params: TyreParams, m: int) -> float:
+    """Diagonal hinge stiffness of the beam belt, 8EI/l (two elements, 4EI/l each) [N m/rad]."""
+    return 8.0 * params.bending_stiffness / elements.chord_length(params, m)
+
+
+def _axial_coef(m: int, a: int) -> np.ndarray:
+    """Element axial elongation u_j - u_i over the polar DOFs of its two nodes, (2a,)."""
+    t = elements.element_to_polar(m, a)
+    return t[a] - t[0]
+
+
+def _stiffness_pieces(
+    params: TyreParams, config, inextensible: bool
+) -> list[tuple[np.ndarray, float]]:
+    """Element tendons (coefficients over the 2a polar DOFs, stiffness) without pretension."""
+    from tyremjc.model import element_tendons
+
+    if not inextensible:
+        return element_tendons(params, config.belt, config.m)
+    a, m = config.belt.dofs_per_node, config.m
+    k_el = elements.polar_element_stiffness(params, config.belt, m, include_string=False)
+    g = _axial_coef(m, a)
+    ea_l = params.membrane_stiffness / elements.chord_length(params, m)
+    bend = k_el - ea_l * np.outer(g, g)
+    bend = 0.5 * (bend + bend.T)
+    lam, vec = np.linalg.eigh(bend)
+    scale = max(float(np.abs(lam).max()), 1e-300)
+    out = []
+    for value, v in zip(lam, vec.T, strict=True):
+        if value > 1e-12 * scale:
+            out.append((v * np.sign(v[np.argmax(np.abs(v))]), float(value)))
+    return out
+
+
+def _chord_stencil(m: int, a: int) -> np.ndarray:
+    """Mean chord rotation at node k over (u_r, u_theta) of nodes k-1, k, k+1, (3, 2) [1/m]."""
+    t = elements.element_to_polar(m, a)
+    beta = t[a + 1] - t[1]  # v_j - v_i of an element, over its 2a polar DOFs
+    c_i, c_j = beta[:2], beta[a : a + 2]
+    length = 2.0 * math.sin(math.pi / m)  # l / R; divided by R below
+    return 0.5 * np.array([c_i, c_i + c_j, c_j]) / length
+
+
+def _stencil(params: TyreParams, m: int, a: int) -> np.ndarray:
+    return _chord_stencil(m, a) / params.radius
+
+
+# Bloch model of a formulation -------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class FormulationSpectrum:
+    """Exact frequencies of a formulation on a fixed rim, by wave number (Bloch).
+
+    Attributes:
+        n: Wave numbers 0..m/2, shape (m/2 + 1,) [-].
+        omega: Angular frequencies ascending per n, shape (m/2 + 1, a or a - 1) [rad/s]
+            (one column fewer with ``inextensible``); column 0 is the radial group.
+        rotary_scale: Inertia scale of the hinge DOFs used [-].
+    """
+
+    n: np.ndarray
+    omega: np.ndarray
+    rotary_scale: float
+
+    @property
+    def omega_max(self) -> float:
+        """Highest angular frequency [rad/s]."""
+        return float(self.omega.max())
+
+    @property
+    def radial_omega(self) -> np.ndarray:
+        """Radial-group frequency per n, shape (m/2 + 1,) [rad/s]."""
+        return self.omega[:, 0]
+
+
+def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
+    """(K(n), M(n) diagonal, C(n) diagonal, G(n) or None), T(n) already applied."""
+    from tyremjc.model import pretension_tendons
+
+    belt, m = config.belt, config.m
+    a = belt.dofs_per_node
+    k_el = np.zeros((2 * a, 2 * a))
+    for v, k in _stiffness_pieces(params, config, f.inextensible) + pretension_tendons(
+        params, config
+    ):
+        k_el += k * np.outer(v, v)
+    found = elements.foundation_node_stiffness(params, belt, m) if config.foundation else 0.0
+    d_k = k_el[:a, :a] + k_el[a:, a:] + np.diag(np.zeros(a) + found)
+    b_k = k_el[:a, a:]
+    nn = np.arange(m // 2 + 1)
+    e = np.exp(2j * np.pi * nn / m)[:, None, None]
+    k_n = d_k + b_k * e + b_k.T * np.conj(e)
+    mass = elements.lumped_node_mass(params, belt, m).astype(float)
+    if a == 3:
+        mass[2] *= scale
+    damp = np.zeros(a)
+    if a == 3:
+        damp[2] = f.hinge_damping * hinge_stiffness(params, m)
+    ds = elements.node_spacing(params, m)
+    damp[:2] += config.sidewall_damping * ds
+    if config.foundation:
+        damp[:2] += config.damping * elements.foundation_node_stiffness(params, belt, m)[:2]
+    g_n = None
+    if f.inextensible:
+        g = _axial_coef(m, a)
+        g_n = (g[:a] + g[a:] * e[:, :, 0])[:, None, :]  # (n, 1, a)
+    if f.relative_rotation:
+        s = _stencil(params, m, a)
+        phase = np.exp(2j * np.pi * nn[:, None] * np.array([-1, 0, 1])[None, :] / m)  # (n, 3)
+        s_n = np.einsum("nd,dk->nk", phase, s)  # (n, 2): phi = psi + s_n . u
+        t_n = np.broadcast_to(np.eye(a, dtype=complex), (nn.size, a, a)).copy()
+        t_n[:, 2, :2] = s_n
+        k_n = np.conj(np.swapaxes(t_n, 1, 2)) @ k_n @ t_n
+        if g_n is not None:
+            g_n = g_n @ t_n
+    return k_n, mass, damp, g_n
+
+
+def _reduce(k_n, g_n):
+    """Null-space bases Z(n) of the constraint rows (identity without constraints)."""
+    nb, a = k_n.shape[0], k_n.shape[1]
+    if g_n is None:
+        return np.broadcast_to(np.eye(a, dtype=complex), (nb, a, a))
+    z = []
+    for g in g_n:
+        z.append(scipy.linalg.null_space(g))
+    return np.array(z)
+
+
+def spectrum(params: TyreParams, config, *, scale: float | None = None) -> FormulationSpectrum:
+    """Frequencies of the configured formulation, per wave number, with hard constraints.
+
+    Args:
+        params: Tyre parameters.
+        config: Model configuration (belt, m, foundation, pretension, formulation).
+        scale: Override of the hinge inertia scale [-] (for :func:`relative_scale`).
+
+    Returns:
+        The spectrum (undamped).
+    """
+    f = _config_formulation(config)
+    if scale is None:
+        scale = _inertia_scale(params, config, f)
+    k_n, mass, _, g_n = _bloch_parts(params, config, f, scale)
+    z = _reduce(k_n, g_n)
+    zh = np.conj(np.swapaxes(z, 1, 2))
+    kr, mr = zh @ k_n @ z, zh @ (mass[:, None] * z)
+    inv = np.linalg.inv(np.linalg.cholesky(0.5 * (mr + np.conj(np.swapaxes(mr, 1, 2)))))
+    reduced = inv @ kr @ np.conj(np.swapaxes(inv, 1, 2))
+    w2 = np.linalg.eigvalsh(0.5 * (reduced + np.conj(np.swapaxes(reduced, 1, 2))))
+    omega = np.sqrt(np.clip(w2, 0.0, None))
+    return FormulationSpectrum(n=np.arange(config.m // 2 + 1), omega=omega, rotary_scale=scale)
+
+
+def relative_scale(params: TyreParams, config) -> float:
+    """Automatic inertia scale S of ``relrot``.
+
+    S brings the rotation group (about sqrt(K_phiphi(n) / (S rho I ds))) down to the
+    highest radial frequency or to :data:`RELROT_GAP` times radial n = 10, whichever is
+    higher, so that it neither sets the step nor mixes with the modes that matter.
+
+    Returns:
+        S >= 1 [-].
+    """
+    belt = config.belt
+    if not belt.has_rotation:
+        raise ValueError("relrot acts on the hinge DOFs: it needs a beam belt.")
+    # Radial band with psi frozen: a huge scale moves the rotation group to ~0 (below
+    # everything), so the top of the spectrum is the radial band.
+    k_n, mass, _, g_n = _bloch_parts(params, config, _config_formulation(config), 1.0)
+    k_phi = np.max(k_n[:, 2, 2].real)
+    w_rot = math.sqrt(k_phi / mass[2])
+    band = spectrum(params, config, scale=1e12)
+    w_rest = float(band.omega[:, -1].max())
+    w10 = _omega_10(params, config)
+    target = max(w_rest, RELROT_GAP * w10)
+    return max(1.0, (w_rot / target) ** 2)
+
+
+def _inertia_scale(params: TyreParams, config, f: Formulation) -> float:
+    if f.rotary_scale is not None:
+        return f.rotary_scale
+    if f.relative_rotation:
+        return f.relative_scale if f.relative_scale is not None else relative_scale(params, config)
+    return 1.0
+
+
+def _omega_10(params: TyreParams, config) -> float:
+    """Radial n = min(10, m/2) of the exact lumped belt [rad/s]."""
+    sp = fe.bloch_spectrum(params, config.belt, config.m, mass="lumped")
+    return float(2.0 * np.pi * sp.freq_hz[min(MODAL_N_MAX, config.m // 2), 0])
+
+
+def radial_errors(params: TyreParams, config, *, n_max: int = MODAL_N_MAX) -> np.ndarray:
+    """Relative error of the formulation's radial modes against the exact lumped model.
+
+    Returns:
+        (f_formulation / f_exact - 1) for n = 0..min(n_max, m/2), shape (n_max + 1,) [-].
+    """
+    exact = fe.bloch_spectrum(params, config.belt, config.m, mass="lumped").freq_hz[:, 0]
+    mine = spectrum(params, config).radial_omega / (2.0 * np.pi)
+    top = min(n_max, config.m // 2) + 1
+    return mine[:top] / exact[:top] - 1.0
+
+
+def radial_damping(params: TyreParams, config, *, n_max: int = MODAL_N_MAX) -> np.ndarray:
+    """Damping ratios of the radial modes from the joint damping (sidewall, hinge).
+
+    Continuous time, constraints held, tendon damping (beta K) left out.
+
+    Returns:
+        zeta for n = 0..min(n_max, m/2), shape (n_max + 1,) [-].
+    """
+    f = _config_formulation(config)
+    k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
+    z = _reduce(k_n, g_n)
+    top = min(n_max, config.m // 2) + 1
+    out = []
+    for k, zz in zip(k_n[:top], z[:top], strict=True):
+        zh = np.conj(zz.T)
+        kr, mr, cr = zh @ k @ zz, zh @ (mass[:, None] * zz), zh @ (damp[:, None] * zz)
+        r = kr.shape[0]
+        minv = np.linalg.inv(mr)
+        a = np.block([[np.zeros((r, r)), np.eye(r)], [-minv @ kr, -minv @ cr]])
+        s = np.linalg.eigvals(a)
+        s = s[np.abs(s) > 0]
+        first = s[np.argmin(np.abs(s))]  # the radial (lowest) mode
+        out.append(-first.real / abs(first))
+    return np.array(out)
+
+
+def _spectral_radius(k_n, mass, damp, z, h: float) -> float:
+    """Largest |eigenvalue| of the semi-implicit Euler map (joint damping implicit)."""
+    zh = np.conj(np.swapaxes(z, 1, 2))
+    kr, mr, cr = zh @ k_n @ z, zh @ (mass[:, None] * z), zh @ (damp[:, None] * z)
+    r = kr.shape[1]
+    eye = np.broadcast_to(np.eye(r), kr.shape)
+    minv = np.linalg.inv(mr + h * cr)
+    # v+ = v + h Minv (-K q - C v); q+ = q + h v+
+    avq, avv = -h * minv @ kr, eye - h * minv @ cr
+    top = np.concatenate([eye + h * avq, h * avv], axis=2)
+    bottom = np.concatenate([avq, avv], axis=2)
+    a = np.concatenate([top, bottom], axis=1)
+    return float(np.abs(np.linalg.eigvals(a)).max())
+
+
+def stable_timestep(params: TyreParams, config, *, rtol: float = 1e-3) -> float:
+    """Largest stable step of the explicit-stiffness integrators for the linear belt [s].
+
+    Semi-implicit Euler with the joint damping (sidewall, hinge) implicit and the tendon
+    damping beta K explicit, on a fixed rim, with the constraints held exactly; found by
+    bisection on the spectral radius of the per-wave-number map. Contact and the soft
+    constraints' own dynamics (stable for timeconst >= 2 h) are not part of it.
+
+    Returns:
+        The step [s], to a relative tolerance rtol.
+    """
+    f = _config_formulation(config)
+    k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
+    z = _reduce(k_n, g_n)
+    w = spectrum(params, config).omega_max
+    zeta = 0.5 * config.damping * w
+    lo = 0.5 * (2.0 / w) * (math.sqrt(1.0 + zeta * zeta) - zeta)
+    # Tendon damping beta K is explicit: bound it with the undamped-explicit formula and
+    # search only the joint-damping map above it.
+    if config.damping > 0:
+        return 2.0 * lo
+    hi = 2.0 * lo
+    while _spectral_radius(k_n, mass, damp, z, hi) <= 1.0 + 1e-9 and hi < 1.0:
+        lo, hi = hi, 2.0 * hi
+    while hi / lo > 1.0 + rtol:
+        mid = math.sqrt(lo * hi)
+        if _spectral_radius(k_n, mass, damp, z, mid) <= 1.0 + 1e-9:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def timestep(params: TyreParams, config) -> float:
+    """Automatic timestep of a formulation (``TyreModelConfig.timestep = None``) [s].
+
+    Explicit-stiffness integrators: :data:`STABILITY_SAFETY` x :func:`stable_timestep`,
+    at most :data:`EXPLICIT_ACCURACY` / omega(radial n = 10). ``discrete``:
+    :data:`DISCRETE_ACCURACY` / omega(radial n = 10). With contact, at most half the tread
+    contact time constant.
+    """
+    from tyremjc.model import Integrator
+
+    w10 = _omega_10(params, config)
+    if config.integrator is Integrator.DISCRETE:
+        h = DISCRETE_ACCURACY / w10
+    else:
+        h = min(STABILITY_SAFETY * stable_timestep(params, config), EXPLICIT_ACCURACY / w10)
+    if config.contact:
+        h = min(h, 0.5 * config.tread.timeconst)
+    return h
+
+
+# The generator hook ------------------------------------------------------------------------
+
+
+def _expand(
+    coef: np.ndarray, i: int, m: int, a: int, stencil: np.ndarray | None
+) -> dict[str, float]:
+    """Joint coefficients of an element tendon over nodes i, i+1 (relrot: i-1..i+2)."""
+    out: dict[str, float] = {}
+
+    def add(node: int, kind: str, c: float) -> None:
+        if c != 0.0:
+            key = names.node_joint_name(node % m, kind)
+            out[key] = out.get(key, 0.0) + float(c)
+
+    for side, node in ((0, i), (1, i + 1)):
+        for k in range(a):
+            c = coef[side * a + k]
+            add(node, _KINDS[k], c)
+            if k == 2 and stencil is not None:
+                for d, row in zip((-1, 0, 1), stencil, strict=True):
+                    add(node + d, "radial", c * row[0])
+                    add(node + d, "tangential", c * row[1])
+    return out
+
+
+def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
+    """Rewrites a built exact spec into the configured formulation (the generator hook).
+
+    Called by :func:`tyremjc.model.build_spec` before the scene is added, after the
+    option timestep is set (the constraint time constant is twice it).
+
+    Raises:
+        ValueError: For hinge levers on a truss belt.
+    """
+    f = _config_formulation(config)
+    belt, m = config.belt, config.m
+    a = belt.dofs_per_node
+    if f.needs_rotation and not belt.has_rotation:
+        raise ValueError(
+            f"formulation {f.canonical()!r} acts on the hinge DOFs: it needs a beam belt "
+            f"('beam' or 'beamstring'), got {belt.value!r}."
+        )
+    scale = _inertia_scale(params, config, f)
+    for i in range(m):
+        body = spec.body(names.node_body_name(i))
+        if scale != 1.0:
+            body.inertia = [scale * x for x in body.inertia]
+        if f.hinge_damping > 0.0:
+            joint = spec.joint(names.node_joint_name(i, "rotation"))
+            joint.damping[0] = joint.damping[0] + f.hinge_damping * hinge_stiffness(params, m)
+    if not (f.inextensible or f.relative_rotation):
+        return
+    from tyremjc.model import element_tendons
+
+    n_old = len(element_tendons(params, belt, m))
+    for i in range(m):
+        for j in range(n_old):
+            spec.delete(spec.tendon(names.element_tendon_name(i, j)))
+    pieces = _stiffness_pieces(params, config, f.inextensible)
+    stencil = _stencil(params, m, a) if f.relative_rotation else None
+    timeconst = 2.0 * spec.option.timestep
+    d = CONSTRAINT_IMPEDANCE
+    for i in range(m):
+        tendons = []
+        if f.inextensible:
+            tendons.append((axial_tendon_name(i), _axial_coef(m, a), 0.0))
+            tendons += [(bending_tendon_name(i, j), v, k) for j, (v, k) in enumerate(pieces)]
+        else:
+            tendons += [(names.element_tendon_name(i, j), v, k) for j, (v, k) in enumerate(pieces)]
+        for name, coef, k in tendons:
+            tendon = spec.add_tendon(name=name)
+            tendon.stiffness[0] = k
+            tendon.damping[0] = config.damping * max(k, 0.0)
+            tendon.springlength[:] = [0.0, 0.0]
+            for joint, c in _expand(coef, i, m, a, stencil).items():
+                tendon.wrap_joint(joint, c)
+        if f.inextensible:
+            eq = spec.add_equality(
+                name=inextensible_equality_name(i),
+                type=mujoco.mjtEq.mjEQ_TENDON,
+                objtype=mujoco.mjtObj.mjOBJ_TENDON,
+                name1=axial_tendon_name(i),
+            )
+            eq.data[:] = 0.0
+            eq.solref = [timeconst, 1.0]
+            eq.solimp = [d, d, 0.001, 0.5, 2.0]
+
+
+# MuJoCo-side modal check ------------------------------------------------------------------
+
+
+def joint_to_polar(params: TyreParams, config) -> np.ndarray:
+    """Map from the belt joint coordinates to polar node coordinates, (a m, a m).
+
+    The identity, except under ``relrot``: phi_k = psi_k + mean chord rotation.
+    """
+    m, a = config.m, config.belt.dofs_per_node
+    p = np.eye(a * m)
+    if _config_formulation(config).relative_rotation:
+        s = _stencil(params, m, a)
+        for k in range(m):
+            for d, row in zip((-1, 0, 1), s, strict=True):
+                node = (k + d) % m
+                p[a * k + 2, a * node : a * node + 2] += row
+    return p
+
+
+@dataclasses.dataclass(frozen=True)
+class FormulationModes:
+    """Modes of a generated model with its constraints held (fixed rim).
+
+    Attributes:
+        omega: Angular frequencies, ascending, shape (n_modes,) [rad/s].
+        table: Identified modes (shapes in polar node coordinates).
+        n_constraints: Equality constraints projected out [-].
+    """
+
+    omega: np.ndarray
+    table: modeid.ModeTable
+    n_constraints: int
+
+
+def model_modes(
+    model: mujoco.MjModel, params: TyreParams, config, *, eps: float = 1e-6
+) -> FormulationModes:
+    """Modes of a built formulation from MuJoCo's own linearisation.
+
+    K and M come from ``mjd_inverseFD`` (:func:`tyremjc.modal.linearize_inverse`); the
+    equality constraints (rows of the tendon Jacobian) are held exactly by projecting both
+    onto the null space of the constraint Jacobian. Soft constraints are stiff springs to
+    the solver; this gives their rigid limit.
+
+    Args:
+        model: A fixed-rim model built with ``config``.
+        params: Its tyre parameters.
+        config: Its configuration.
+        eps: Finite-difference step [m, rad].
+
+    Returns:
+        The constrained modes, identified by modal number and group.
+    """
+    from tyremjc.modal import linearize_inverse
+    from tyremjc.model import belt_dof_indices
+
+    m, a = config.m, config.belt.dofs_per_node
+    dofs = belt_dof_indices(model, m, a)
+    if model.nv != a * m:
+        raise ValueError(f"model_modes needs a fixed rim (nv = {a * m}), got nv = {model.nv}.")
+    lin = linearize_inverse(model, eps=eps)
+    k, mass = lin.stiffness[np.ix_(dofs, dofs)], lin.mass[np.ix_(dofs, dofs)]
+    basis = np.eye(a * m)
+    if model.neq:
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        jac = np.zeros((model.ntendon, model.nv))
+        mujoco.mju_sparse2dense(
+            jac, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind
+        )
+        rows = jac[model.eq_obj1id[model.eq_type == int(mujoco.mjtEq.mjEQ_TENDON)]][:, dofs]
+        basis = scipy.linalg.null_space(rows)
+    w2, y = scipy.linalg.eigh(basis.T @ k @ basis, basis.T @ mass @ basis)
+    omega = np.sqrt(np.clip(w2, 0.0, None))
+    shapes = (joint_to_polar(params, config) @ basis @ y).T
+    table = modeid.identify_modes(omega / (2 * np.pi), shapes, m=m, dofs_per_node=a, params=params)
+    return FormulationModes(omega=omega, table=table, n_constraints=int(model.neq))
