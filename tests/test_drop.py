@@ -290,3 +290,24 @@ def test_run_drop_test_script(tmp_path, capsys):
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
     with np.load(tmp_path / f"{stem}.npz") as z:
         assert z["time"].shape == z["ground_force"].shape
+
+
+@pytest.mark.render
+def test_cli_video(capsys, tmp_path):
+    from tyremjc import render
+
+    try:
+        render.check_gl()
+    except render.GLUnavailableError as e:
+        pytest.skip(str(e))
+    path = tmp_path / "drop.gif"
+    argv = ["drop", "-m", "16", "--duration", "0.05", "--json", "--video", str(path)]
+    argv += ["--video-fps", "10", "--video-speed", "0.1"]
+    assert cli.main(argv) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["video"] == str(path)
+    from PIL import Image
+
+    with Image.open(path) as im:
+        # 0.05 s of simulation at 0.1x speed and 10 fps: 0.5 s of video, 5 or 6 frames.
+        assert im.size == (640, 480) and 5 <= im.n_frames <= 6
