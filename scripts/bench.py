@@ -33,7 +33,6 @@ import time
 from collections.abc import Callable
 from collections.abc import Sequence
 
-import bench_modal  # scripts/bench_modal.py, next to this file
 import numpy as np
 import scipy
 
@@ -243,7 +242,23 @@ def _run_fe(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sibling(name: str):
+    """Imports scripts/<name>.py, next to this file, whatever the working directory."""
+    import importlib.util
+
+    path = pathlib.Path(__file__).with_name(f"{name}.py")
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _add_modal_arguments(p: argparse.ArgumentParser) -> None:
+    _sibling("bench_modal").add_arguments(p)
+
+
 def _run_modal(args: argparse.Namespace) -> int:
+    bench_modal = _sibling("bench_modal")
     info = machine_info()
     info["openblas_threads"] = os.environ.get("OPENBLAS_NUM_THREADS", "unset")
     rows = bench_modal.bench_modal(args.belt, [int(v) for v in args.m.split(",")], args.repeat)
@@ -262,9 +277,7 @@ def _run_modal(args: argparse.Namespace) -> int:
 
 
 def _run_sim(args: argparse.Namespace) -> int:
-    import bench_sim  # scripts/bench_sim.py, next to this file
-
-    return bench_sim.main(args.rest)
+    return _sibling("bench_sim").main(args.rest)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -289,7 +302,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--json", metavar="FILE", help="also write the raw results as JSON")
     p.set_defaults(run=_run_fe)
     p = sub.add_parser("modal", help="MuJoCo modal pipeline vs a dense eigh of the same K, M")
-    bench_modal.add_arguments(p)
+    _add_modal_arguments(p)
     p.set_defaults(run=_run_modal)
     p = sub.add_parser("sim", help="forward simulation speed: formulations and integrators")
     p.add_argument("rest", nargs=argparse.REMAINDER, help="options of scripts/bench_sim.py")

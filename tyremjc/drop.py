@@ -72,7 +72,7 @@ __all__ = [
 # MuJoCo's default onset impedance of 0.9 the capsule ends of the nodes beside the patch
 # made and broke contact every few steps and fed a 3-10 kHz limit cycle of the node
 # rotations (rotary inertia rho I ds, tiny) that never came to rest.
-DEFAULT_TREAD = TreadParams(timeconst=5e-4, impedance_min=0.01, impedance_width=3e-4)
+DEFAULT_TREAD = TreadParams()  # the generator's defaults (see TreadParams)
 
 _SERIES = (
     "time",
@@ -233,10 +233,10 @@ def lowest_tread_offset(params: TyreParams, m: int, tread_radius: float) -> floa
 def contact_spec(params: TyreParams, config: TyreModelConfig) -> mujoco.MjSpec:
     """The spec of a tyre with the tread-floor contact used by drops and static loading.
 
-    On top of :func:`tyremjc.model.build_spec`: tread geoms with ``priority = 1`` (the
-    tread's contact law is used unmixed), an elliptic friction cone, the energy flag (see
-    the module docstring), and MuJoCo's automatic reset on a bad acceleration disabled, so
-    that a divergence stays visible (non-finite state) with its true simulation time.
+    On top of :func:`tyremjc.model.build_spec` (whose tread geoms already have
+    ``priority = 1`` and an elliptic friction cone): the energy flag (see the module
+    docstring), and MuJoCo's automatic reset on a bad acceleration disabled, so that a
+    divergence stays visible (non-finite state) with its true simulation time.
 
     Args:
         params: Tyre parameters.
@@ -248,9 +248,6 @@ def contact_spec(params: TyreParams, config: TyreModelConfig) -> mujoco.MjSpec:
     if not config.contact:
         raise ValueError("config.contact must be True for a contact model.")
     spec = build_spec(params, config)
-    for i in range(config.m):
-        spec.geom(names.tread_geom_name(i)).priority = 1
-    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
     spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
     return spec

@@ -143,6 +143,15 @@ def _check_positive(obj: object, *fields_: str) -> None:
 class TreadParams:
     """Tread contact geometry and contact law (MuJoCo solref/solimp).
 
+    The defaults make a stiff (0.5 ms time constant), critically damped contact with a
+    smooth onset: impedance 0.01 at zero penetration rising to 0.95 at 0.3 mm (about 0.2 mm
+    of penetration at rest under 2 kN). With MuJoCo's default onset of 0.9 the capsule ends
+    of the nodes beside the contact patch made and broke contact every few steps and fed a
+    3-10 kHz limit cycle of the node rotations (whose rotary inertia rho I ds is tiny) that
+    never came to rest. The tread geoms have ``priority = 1``, so this law is used as given
+    rather than mixed with the floor's defaults (mixing made a 2 ms time constant act as
+    11 ms).
+
     Attributes:
         radius: Tread capsule radius, from the belt centreline to the ground contact [m].
         timeconst: Contact time constant, solref[0] [s]; MuJoCo needs >= 2 timesteps.
@@ -154,11 +163,11 @@ class TreadParams:
     """
 
     radius: float = 0.01
-    timeconst: float = 0.002
+    timeconst: float = 5e-4
     dampratio: float = 1.0
-    impedance_min: float = 0.9
+    impedance_min: float = 0.01
     impedance_max: float = 0.95
-    impedance_width: float = 0.001
+    impedance_width: float = 3e-4
     friction: float = 1.0
 
     def __post_init__(self) -> None:
@@ -422,7 +431,14 @@ def build_spec(
     opt.timestep = _timestep(params, config)
     opt.integrator = config.integrator.mjt
     opt.gravity = [0.0, 0.0, -config.gravity]
-    if not config.contact:
+    if config.contact:
+        opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        if config.tread.timeconst < 2.0 * opt.timestep:
+            raise ValueError(
+                f"tread.timeconst ({config.tread.timeconst:g} s) must be >= 2 timesteps "
+                f"(timestep {opt.timestep:g} s): MuJoCo would stiffen the contact silently."
+            )
+    else:
         opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
 
     # Rim.
@@ -503,6 +519,7 @@ def build_spec(
             friction=[config.tread.friction, 0.005, 0.0001],
             solref=list(config.tread.solref),
             solimp=[*config.tread.solimp, 0.5, 2.0],
+            priority=1,
             group=2,
         )
 

@@ -115,6 +115,10 @@ def run(
     if record_every < 1 or check_every < 1:
         raise ValueError("record_every and check_every must be >= 1.")
     n_steps = int(np.ceil(duration / model.opt.timestep - 1e-9))
+    # MuJoCo resets the state (and the clock) on a bad acceleration; keep the diverged state
+    # so that the error names its true time. Restored on return.
+    saved_flags = model.opt.disableflags
+    model.opt.disableflags = saved_flags | int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
     before = warning_counts(data)
     times: list[float] = []
     rows: dict[str, list] = {}
@@ -155,10 +159,11 @@ def run(
                 if stop is not None and stop(model, data):
                     stopped = True
                     break
+        check_state(model, data, before, what=what)
     finally:
+        model.opt.disableflags = saved_flags
         if bar is not None:
             bar.close()
-    check_state(model, data, before, what=what)
     return RunResult(
         time=np.array(times),
         records={k: np.array(v) for k, v in rows.items()},
