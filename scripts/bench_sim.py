@@ -7,15 +7,19 @@ For each case (formulation x integrator) and belt size m it reports:
   :func:`tyremjc.formulations.timestep`), and the stable step of the linear fixed-rim belt
   predicted per wave number (:func:`tyremjc.formulations.stable_timestep`);
 * steps/s and the real-time factor RTF = steps/s x h of the default drop on one core
-  (Python loop of ``mj_step``): the beam+string tyre on a free rim, sidewall damping
-  50 N s/m^2, released 5 cm above the floor. It is timed from the moment of impact (tread
-  1 mm above the floor, falling at sqrt(2 g 4.9 cm)), so contact is on throughout: best of
-  ``--repeat`` runs of ``--duration`` s each (time-boxed by ``--budget`` s of wall time),
-  with the spread of the repeats;
+  (Python loop of ``mj_step``): the drop test of :mod:`tyremjc.drop` with its defaults
+  (:class:`~tyremjc.drop.DropOptions`: beam+string belt on a free 10 kg rim, 2 kN axle
+  load, stiff tread contact, sidewall damping 2000 N s/m^2, beta = 2e-6 s, elliptic cone,
+  released 2 cm above the floor), built with the case's formulation and integrator. It is
+  timed from the moment of impact (tread 0.5 mm above the floor, falling at the speed of the
+  2 cm drop), so contact is on throughout: best of ``--repeat`` runs of ``--duration`` s
+  each (time-boxed by ``--budget`` s of wall time), with the slowest of the repeats;
 * the largest stable step found by search: the same impact run (20 ms, but at least
   ``--search-steps`` and at most 4 x ``--search-steps`` steps) at steps growing by
   sqrt(2) from h, then bisected; stable means finite, no MuJoCo warning, belt
-  displacements below 5 cm and rotations below 1 rad;
+  displacements below 5 cm and rotations below 1 rad. The generator refuses steps above
+  half the tread contact time constant (0.25 ms by default): a searched step equal to
+  that is marked ``>=``;
 * peak memory of model and data (``nbuffer`` of both plus the arena high-water mark);
 * accuracy: the largest error of the radial modes n <= 10 against the exact model
   (formulation alone, Bloch), the phase error of the integrator at h for radial n = 10
@@ -53,17 +57,19 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
+from tyremjc import _naming as names
 from tyremjc import fe
 from tyremjc import formulations
 from tyremjc import sweep
+from tyremjc.drop import DropOptions
+from tyremjc.drop import contact_spec
 from tyremjc.model import TyreModelConfig
 from tyremjc.model import belt_qpos_indices
 from tyremjc.model import build_model
 from tyremjc.params import TyreParams
 
 DEFAULT_M = (32, 64, 128, 256, 512)
-DROP_HEIGHT = 0.05  # [m]
-SIDEWALL_DAMPING = 50.0  # [N s/m^2]
+IMPACT_CLEARANCE = 5e-4  # [m]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -126,30 +132,29 @@ def machine_info() -> dict[str, str | int]:
 
 
 def case_config(case: Case, m: int, timestep: float | None = None) -> TyreModelConfig:
-    """The drop configuration of a case (timestep None: the generator's)."""
-    config = sweep.drop_config(
-        TyreModelConfig(
-            m=m,
-            integrator=case.integrator,
-            formulation=case.formulation,
-            sidewall_damping=SIDEWALL_DAMPING,
-        )
+    """The default drop's configuration for a case (timestep None: the generator's)."""
+    params = TyreParams()
+    drop = DropOptions(m=m)
+    config = sweep.model_config(
+        params, drop, formulation=case.formulation, integrator=case.integrator
     )
     if timestep is None and case.formulation == "exact" and case.integrator == "discrete":
-        timestep = formulations.timestep(TyreParams(), config)
+        timestep = formulations.timestep(params, config)
     return config.replace(timestep=timestep)
 
 
 def impact_model(
     params: TyreParams, config: TyreModelConfig, tolerance: float | None
 ) -> tuple[mujoco.MjModel, np.ndarray]:
-    """The drop's model and its state at impact (full physics)."""
-    model = build_model(params, config)
+    """The default drop's model and its full-physics state at impact."""
+    drop = DropOptions(m=config.m)
+    model = contact_spec(params, config).compile()
     if tolerance is not None:
         model.opt.tolerance = tolerance
-    case = sweep.DropCase(params=params, drop_height=0.001)
-    state = sweep.initial_states([model], [case], config)[0]
-    v_impact = math.sqrt(2.0 * config.gravity * (DROP_HEIGHT - 0.001))
+    case = sweep.DropCase(params=params, drop_height=IMPACT_CLEARANCE)
+    state = sweep.initial_states([model], [case], drop)[0]
+    accel = config.gravity + drop.axle_load / float(model.body_mass.sum())
+    v_impact = math.sqrt(2.0 * accel * (drop.height - IMPACT_CLEARANCE))
     state[1 + model.nq + 2] = -v_impact  # rim free joint: qvel z
     return model, state
 
@@ -157,6 +162,7 @@ def impact_model(
 def _data_at(model: mujoco.MjModel, state: np.ndarray) -> mujoco.MjData:
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    data.xfrc_applied[model.body(names.RIM).id, 2] = -DropOptions().axle_load
     return data
 
 
@@ -215,10 +221,13 @@ def stays_stable(
     return True
 
 
-def search_stable(
-    params: TyreParams, case: Case, m: int, h0: float, *, n_steps: int, h_max: float = 1e-3
-) -> float:
-    """Largest stable timestep of a case (steps of sqrt(2) from h0, then bisection) [s]."""
+def search_stable(params: TyreParams, case: Case, m: int, h0: float, *, n_steps: int) -> float:
+    """Largest stable timestep of a case (steps of sqrt(2) from h0, then bisection) [s].
+
+    The search stops at half the tread contact time constant (the generator refuses larger
+    steps); a result equal to that cap means "stable up to the contact limit".
+    """
+    h_max = 0.5 * case_config(case, m).tread.timeconst
 
     def ok(h: float) -> bool:
         config = case_config(case, m, timestep=h)
@@ -227,11 +236,11 @@ def search_stable(
 
     if not ok(h0):
         return float("nan")
-    lo, hi = h0, h0 * math.sqrt(2.0)
-    while hi <= h_max and ok(hi):
-        lo, hi = hi, hi * math.sqrt(2.0)
-    if hi > h_max:
-        return lo
+    lo, hi = h0, min(h0 * math.sqrt(2.0), h_max)
+    while hi > lo and ok(hi):
+        if hi >= h_max:
+            return h_max
+        lo, hi = hi, min(hi * math.sqrt(2.0), h_max)
     for _ in range(3):
         mid = math.sqrt(lo * hi)
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
@@ -272,7 +281,9 @@ def pluck(
 ) -> tuple[float, float]:
     """Frequency error and damping of radial mode n in simulation (fixed rim) [-, -]."""
     m, a = config.m, config.belt.dofs_per_node
-    fixed = config.replace(rim="fixed", contact=False, gravity=0.0, sidewall_damping=0.0)
+    fixed = config.replace(
+        rim="fixed", contact=False, gravity=0.0, sidewall_damping=0.0, damping=0.0
+    )
     model = build_model(params, fixed)
     if tolerance is not None:
         model.opt.tolerance = tolerance
@@ -363,12 +374,13 @@ def bench_sim(args: argparse.Namespace) -> dict:
 
 
 def bench_sweep(args: argparse.Namespace) -> dict:
-    """Sweep scaling: 8 drops (pressure x drop height) on 1 and 2 threads, m = 64, fast."""
-    config = TyreModelConfig(m=args.sweep_m, sidewall_damping=SIDEWALL_DAMPING, formulation="fast")
-    cases = sweep.grid(pressure=(165e3, 220e3, 275e3, 330e3), drop_height=(0.03, 0.05))
+    """Sweep scaling: 8 default drops (pressure x drop height), 1 and 2 threads, ``fast``."""
+    drop = DropOptions(m=args.sweep_m)
+    cases = sweep.grid(pressure=(165e3, 220e3, 275e3, 330e3), drop_height=(0.01, 0.02))
     options = sweep.SweepOptions(duration=args.sweep_duration)
-    out = sweep.scaling(cases, config, options, threads=(1, 2), repeat=args.repeat)
-    result = sweep.run(cases, config, options)
+    kw = {"formulation": "fast"}
+    out = sweep.scaling(cases, drop, options, threads=(1, 2), repeat=args.sweep_repeat, **kw)
+    result = sweep.run(cases, drop, options, **kw)
     print(f"sweep: threads {out.nthread.tolist()} speed-up {np.round(out.speedup, 3).tolist()}")
     return {
         "m": args.sweep_m,
@@ -399,6 +411,13 @@ def _cell(value: float | None, fmt: str) -> str:
     return format(value, fmt)
 
 
+def _searched(row: dict) -> str:
+    value = row.get("h_stable_search")
+    cap = 0.5 * case_config(CASES[row["case"]], row["m"]).tread.timeconst
+    text = _cell(value, ".3g")
+    return (">= " + text) if value is not None and value >= cap * (1 - 1e-12) else text
+
+
 def markdown(result: dict) -> str:
     """Markdown tables of a :func:`bench_sim` result."""
     mach = result["machine"]
@@ -423,7 +442,7 @@ def markdown(result: dict) -> str:
                     str(r["m"]),
                     f"`{r['case']}`",
                     _cell(r["h"], ".3g"),
-                    _cell(r.get("h_stable_search"), ".3g"),
+                    _searched(r),
                     _cell(r["h_stable_linear"], ".3g"),
                     f"{r['steps_per_s']:.0f} ({r['steps_per_s_min']:.0f})",
                     _cell(r["rtf"], ".3f") + ("" if r["stable_run"] else " (diverged)"),
@@ -483,6 +502,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--sweep", action="store_true", help="add the sweep scaling")
     parser.add_argument("--sweep-m", type=int, default=64, help="belt size of the sweep")
     parser.add_argument("--sweep-duration", type=float, default=0.3, help="sweep drop [s]")
+    parser.add_argument("--sweep-repeat", type=int, default=5, help="sweep timing repeats")
     parser.add_argument("--quick", action="store_true", help="m = 32, 64, three cases, short")
     parser.add_argument("--json", type=pathlib.Path, help="write the results as JSON")
     parser.add_argument("--markdown", type=pathlib.Path, help="write the Markdown tables")

@@ -61,8 +61,9 @@ def params() -> TyreParams:
     ("text", "canonical"),
     [
         ("exact", "exact"),
-        ("fast", "inextensible+relrot"),
-        ("FAST", "inextensible+relrot"),
+        ("fast", "inextensible+relrot+jointdamp"),
+        ("FAST", "inextensible+relrot+jointdamp"),
+        ("jointdamp+inextensible", "inextensible+jointdamp"),
         ("relrot + inextensible", "inextensible+relrot"),
         ("relrot=200+inextensible", "inextensible+relrot=200"),
         ("rotary=16.0", "rotary=16"),
@@ -94,7 +95,7 @@ def test_parse_errors(text, match):
 
 def test_config_stores_canonical_string():
     config = TyreModelConfig(m=16, formulation="Fast")
-    assert config.formulation == "inextensible+relrot"
+    assert config.formulation == "inextensible+relrot+jointdamp"
     with pytest.raises(ValueError, match="unknown formulation lever"):
         TyreModelConfig(m=16, formulation="quick")
 

@@ -8,12 +8,15 @@ import numpy as np
 import pytest
 
 from tyremjc import sweep
+from tyremjc.drop import DropOptions
+from tyremjc.drop import lowest_tread_offset
 from tyremjc.errors import SimulationDivergedError
-from tyremjc.model import TyreModelConfig
 from tyremjc.params import TyreParams
 
-# Small, quick: m = 16, the fast formulation, 40 ms drops from 0 and 2 mm.
-CONFIG = TyreModelConfig(m=16, sidewall_damping=50.0, formulation="fast")
+# Small, quick: the default drop test at m = 16, the fast formulation, 40 ms drops from 0
+# and 2 mm (with the 2 kN axle load the tyre hits the floor within 6 ms).
+DROP = DropOptions(m=16)
+FAST = {"formulation": "fast"}
 OPTIONS = sweep.SweepOptions(duration=0.04, sample_interval=1e-3)
 
 
@@ -24,7 +27,7 @@ def cases() -> tuple[sweep.DropCase, ...]:
 
 @pytest.fixture(scope="module")
 def result(cases) -> sweep.SweepResult:
-    return sweep.run(cases, CONFIG, OPTIONS)
+    return sweep.run(cases, DROP, OPTIONS, **FAST)
 
 
 def test_grid_order_and_values():
@@ -34,6 +37,7 @@ def test_grid_order_and_values():
     assert cases[2].params.elastic_modulus == 1e10
     assert {c.drop_height for c in cases[:4]} == {0.01}
     assert sweep.grid()[0] == sweep.DropCase()
+    assert sweep.DropCase().drop_height == DropOptions().height
 
 
 @pytest.mark.parametrize(
@@ -69,12 +73,15 @@ def test_case_errors():
     with pytest.raises(TypeError, match="params must be a TyreParams"):
         sweep.DropCase(params={"pressure": 1.0})
     with pytest.raises(ValueError, match="at least one case"):
-        sweep.run((), CONFIG, OPTIONS)
+        sweep.run((), DROP, OPTIONS)
 
 
-def test_drop_config_forces_free_rim_contact_floor():
-    config = sweep.drop_config(TyreModelConfig(m=16, rim="fixed", contact=False, scene=False))
-    assert config.rim.value == "free" and config.contact and config.scene
+def test_model_config_carries_formulation_and_drop_settings():
+    config = sweep.model_config(TyreParams(), DROP, formulation="fast", integrator="euler")
+    assert config.formulation == "inextensible+relrot+jointdamp"
+    assert config.integrator.value == "euler"
+    assert config.contact and config.rim.value == "free" and config.m == 16
+    assert config.sidewall_damping == DROP.sidewall_damping
 
 
 def test_result_shapes_and_physics(result, cases):
@@ -82,10 +89,9 @@ def test_result_shapes_and_physics(result, cases):
     assert result.rim_height.shape == (n, result.time.size) == result.rim_velocity.shape
     assert result.time[0] == 0.0
     np.testing.assert_allclose(np.diff(result.time), result.time[1], rtol=1e-9)
-    # Released at rest at the drop height.
-    np.testing.assert_allclose(
-        result.rim_height[:, 0], result.contact_height + [c.drop_height for c in cases]
-    )
+    # Released at rest with the lowest tread point at the drop height.
+    offset = lowest_tread_offset(TyreParams(), DROP.m, DROP.tread.radius)
+    np.testing.assert_allclose(result.rim_height[:, 0], [c.drop_height - offset for c in cases])
     np.testing.assert_allclose(result.rim_velocity[:, 0], 0.0)
     # Every tyre hits the floor and deflects; the higher drop deflects more.
     assert np.all(result.peak_deflection > 0)
@@ -97,13 +103,14 @@ def test_result_shapes_and_physics(result, cases):
 
 
 def test_rollout_equals_serial_loop(result, cases):
-    models, h = sweep.build_models(cases, CONFIG)
+    models, h = sweep.build_models(cases, DROP, **FAST)
     assert h == result.timestep
-    states = sweep.initial_states(models, cases, sweep.drop_config(CONFIG))
+    states = sweep.initial_states(models, cases, DROP)
     every = int(round(OPTIONS.sample_interval / h))
     for k in (0, 3):
         data = mujoco.MjData(models[k])
         mujoco.mj_setState(models[k], data, states[k], mujoco.mjtState.mjSTATE_FULLPHYSICS)
+        data.xfrc_applied[models[k].body("rim").id, 2] = -DROP.axle_load
         z = [data.qpos[2]]
         for step in range(1, result.steps + 1):
             mujoco.mj_step(models[k], data)
@@ -114,16 +121,16 @@ def test_rollout_equals_serial_loop(result, cases):
 
 
 def test_threads_and_chunks_give_the_same_drops(result, cases):
-    threaded = sweep.run(cases, CONFIG, sweep.SweepOptions(duration=0.04, nthread=2))
+    threaded = sweep.run(cases, DROP, sweep.SweepOptions(duration=0.04, nthread=2), **FAST)
     np.testing.assert_array_equal(threaded.rim_height, result.rim_height)
-    chunked = sweep.run(cases, CONFIG, sweep.SweepOptions(duration=0.04, chunk_steps=7))
+    chunked = sweep.run(cases, DROP, sweep.SweepOptions(duration=0.04, chunk_steps=7), **FAST)
     # The solver warmstart restarts at chunk boundaries: equal to solver tolerance.
     np.testing.assert_allclose(chunked.rim_height, result.rim_height, rtol=0, atol=1e-7)
 
 
 def test_common_timestep_is_the_smallest(cases):
-    models, h = sweep.build_models(cases, CONFIG)
-    own = [sweep.build_models([c], CONFIG)[1] for c in cases]
+    models, h = sweep.build_models(cases, DROP, **FAST)
+    own = [sweep.build_models([c], DROP, **FAST)[1] for c in cases]
     assert h == min(own)
     assert all(mdl.opt.timestep == h for mdl in models)
     # Models of equal parameters are shared.
@@ -131,20 +138,22 @@ def test_common_timestep_is_the_smallest(cases):
 
 
 def test_divergence_is_reported():
-    config = TyreModelConfig(m=16, sidewall_damping=50.0, timestep=2e-4)  # exact: 2/w = 6e-5
+    drop = DROP.replace(timestep=2e-4)  # the exact model at m = 16 needs h < 2/w = 6e-5 s
     with pytest.raises(SimulationDivergedError, match=r"sweep case 0 .*diverged.*timestep"):
-        sweep.run(sweep.grid(drop_height=(0.001,)), config, sweep.SweepOptions(duration=0.05))
+        sweep.run(sweep.grid(drop_height=(0.001,)), drop, sweep.SweepOptions(duration=0.05))
 
 
 def test_scaling_structure(cases):
-    out = sweep.scaling(cases, CONFIG, sweep.SweepOptions(duration=0.005), repeat=1)
+    out = sweep.scaling(cases, DROP, sweep.SweepOptions(duration=0.005), repeat=1, **FAST)
     np.testing.assert_array_equal(out.nthread, [1, 2])
     assert out.speedup[0] == 1.0 and out.wall_time.shape == (2,) and out.cpu_count >= 1
     with pytest.raises(ValueError, match="threads must be integers >= 1"):
-        sweep.scaling(cases, CONFIG, threads=(0,))
+        sweep.scaling(cases, DROP, threads=(0,))
 
 
 def test_parameters_change_the_drop():
     cases = sweep.grid(elastic_modulus=(5e9, 20e9), drop_height=(0.003,), base=TyreParams())
-    out = sweep.run(cases, CONFIG, OPTIONS)
+    out = sweep.run(cases, DROP, OPTIONS, **FAST)
     assert not np.array_equal(out.rim_height[0], out.rim_height[1])
+    # A stiffer belt deflects less.
+    assert out.peak_deflection[1] < out.peak_deflection[0]

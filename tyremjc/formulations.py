@@ -94,7 +94,7 @@ __all__ = [
 ]
 
 #: Named formulations and what they stand for.
-PRESETS = {"fast": "inextensible+relrot"}
+PRESETS = {"fast": "inextensible+relrot+jointdamp"}
 #: Constant impedance (solimp dmin = dmax) of the inextensibility constraints [-].
 CONSTRAINT_IMPEDANCE = 0.999
 #: Automatic timestep of the explicit-stiffness integrators: this share of the stable one.
@@ -110,7 +110,7 @@ RELROT_GAP = 4.5
 #: Highest radial modal number whose accuracy the formulations are held to [-].
 MODAL_N_MAX = 10
 
-_TOKENS = ("inextensible", "rotary=S", "relrot", "relrot=S", "hingedamp=B")
+_TOKENS = ("inextensible", "rotary=S", "relrot", "relrot=S", "hingedamp=B", "jointdamp")
 _KINDS = ("radial", "tangential", "rotation")
 
 
@@ -140,6 +140,9 @@ class Formulation:
         relative_scale: Inertia scale of the relative hinge coordinate, >= 1; None picks
             :func:`relative_scale` [-].
         hinge_damping: B of the hinge joint damping B * 8EI/l, >= 0 [s].
+        joint_damping: Stiffness-proportional damping beta (``TyreModelConfig.damping``)
+            on the joints (beta times the diagonal belt stiffness of each joint) instead of
+            the tendons [-].
     """
 
     inextensible: bool = False
@@ -147,6 +150,7 @@ class Formulation:
     relative_rotation: bool = False
     relative_scale: float | None = None
     hinge_damping: float = 0.0
+    joint_damping: bool = False
 
     def __post_init__(self) -> None:
         """Validates the levers."""
@@ -184,6 +188,8 @@ class Formulation:
             )
         if self.hinge_damping > 0.0:
             parts.append(f"hingedamp={self.hinge_damping:g}")
+        if self.joint_damping:
+            parts.append("jointdamp")
         return "+".join(parts) or "exact"
 
 
@@ -223,6 +229,7 @@ def parse_formulation(value: str | Formulation) -> Formulation:
         key, _, arg = token.strip().partition("=")
         known = {"inextensible": "inextensible", "rotary": "rotary_scale"}
         known |= {"relrot": "relative_rotation", "hingedamp": "hinge_damping"}
+        known |= {"jointdamp": "joint_damping"}
         if key not in known:
             raise ValueError(
                 f"unknown formulation lever {token.strip()!r} in {value!r}; valid: 'exact', "
@@ -230,10 +237,10 @@ def parse_formulation(value: str | Formulation) -> Formulation:
             )
         if known[key] in fields:
             raise ValueError(f"formulation lever {key!r} given twice in {value!r}.")
-        if key == "inextensible":
+        if key in ("inextensible", "jointdamp"):
             if arg:
-                raise ValueError(f"'inextensible' takes no value, got {token.strip()!r}.")
-            fields["inextensible"] = True
+                raise ValueError(f"{key!r} takes no value, got {token.strip()!r}.")
+            fields[known[key]] = True
         elif key == "relrot":
             fields["relative_rotation"] = True
             if arg:
@@ -337,10 +344,12 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
     belt, m = config.belt, config.m
     a = belt.dofs_per_node
     k_el = np.zeros((2 * a, 2 * a))
+    k_pos = np.zeros((2 * a, 2 * a))  # positive pieces: those that carry tendon damping
     for v, k in _stiffness_pieces(params, config, f.inextensible) + pretension_tendons(
         params, config
     ):
         k_el += k * np.outer(v, v)
+        k_pos += max(k, 0.0) * np.outer(v, v)
     found = elements.foundation_node_stiffness(params, belt, m) if config.foundation else 0.0
     d_k = k_el[:a, :a] + k_el[a:, a:] + np.diag(np.zeros(a) + found)
     b_k = k_el[:a, a:]
@@ -357,6 +366,8 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
     damp[:2] += config.sidewall_damping * ds
     if config.foundation:
         damp[:2] += config.damping * elements.foundation_node_stiffness(params, belt, m)[:2]
+    if f.joint_damping and config.damping > 0:
+        damp += config.damping * _belt_diagonal(k_pos, nn, e, m, a, params, f)
     g_n = None
     if f.inextensible:
         g = _axial_coef(m, a)
@@ -371,6 +382,21 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
         if g_n is not None:
             g_n = g_n @ t_n
     return k_n, mass, damp, g_n
+
+
+def _belt_diagonal(k_el, nn, e, m, a, params, f) -> np.ndarray:
+    """Diagonal of the assembled belt (tendon) stiffness per joint kind, joint coords (a,)."""
+    k_b = k_el[:a, :a] + k_el[a:, a:] + k_el[:a, a:] * e + k_el[:a, a:].T * np.conj(e)
+    if f.relative_rotation:
+        s = _stencil(params, m, a)
+        phase = np.exp(2j * np.pi * nn[:, None] * np.array([-1, 0, 1])[None, :] / m)
+        t_n = np.broadcast_to(np.eye(a, dtype=complex), (nn.size, a, a)).copy()
+        t_n[:, 2, :2] = np.einsum("nd,dk->nk", phase, s)
+        k_b = np.conj(np.swapaxes(t_n, 1, 2)) @ k_b @ t_n
+    # Lag-0 term of the inverse DFT over all m wave numbers (n and m - n alike).
+    weight = np.array([modeid.multiplicity(int(n), m) for n in nn], dtype=float)
+    diag = np.einsum("n,nii->i", weight, k_b).real / m
+    return diag
 
 
 def _reduce(k_n, g_n):
@@ -516,11 +542,12 @@ def stable_timestep(params: TyreParams, config, *, rtol: float = 1e-3) -> float:
     k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
     w = spectrum(params, config).omega_max
-    zeta = 0.5 * config.damping * w
+    tendon_beta = 0.0 if f.joint_damping else config.damping
+    zeta = 0.5 * tendon_beta * w
     lo = 0.5 * (2.0 / w) * (math.sqrt(1.0 + zeta * zeta) - zeta)
     # Tendon damping beta K is explicit: bound it with the undamped-explicit formula and
     # search only the joint-damping map above it.
-    if config.damping > 0:
+    if tendon_beta > 0:
         return 2.0 * lo
     hi = 2.0 * lo
     while _spectral_radius(k_n, mass, damp, z, hi) <= 1.0 + 1e-9 and hi < 1.0:
@@ -590,13 +617,15 @@ def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
     """
     f = _config_formulation(config)
     belt, m = config.belt, config.m
-    a = belt.dofs_per_node
     if f.needs_rotation and not belt.has_rotation:
         raise ValueError(
             f"formulation {f.canonical()!r} acts on the hinge DOFs: it needs a beam belt "
             f"('beam' or 'beamstring'), got {belt.value!r}."
         )
     scale = _inertia_scale(params, config, f)
+    _rebuild(spec, params, config, f)
+    if f.joint_damping and config.damping > 0:
+        _move_damping_to_joints(spec, config.damping)
     for i in range(m):
         body = spec.body(names.node_body_name(i))
         if scale != 1.0:
@@ -604,6 +633,28 @@ def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
         if f.hinge_damping > 0.0:
             joint = spec.joint(names.node_joint_name(i, "rotation"))
             joint.damping[0] = joint.damping[0] + f.hinge_damping * hinge_stiffness(params, m)
+
+
+def _move_damping_to_joints(spec: mujoco.MjSpec, beta: float) -> None:
+    """Tendon damping beta k -> joint damping beta sum_t k_t c_tj^2 (the joint diagonal)."""
+    diag: dict[str, float] = {}
+    for tendon in spec.tendons:
+        k = float(tendon.stiffness[0])
+        tendon.damping[0] = 0.0
+        if k <= 0.0:
+            continue
+        for wrap in tendon.path:
+            name = wrap.target.name
+            diag[name] = diag.get(name, 0.0) + k * float(wrap.coef) ** 2
+    for name, value in diag.items():
+        joint = spec.joint(name)
+        joint.damping[0] = joint.damping[0] + beta * value
+
+
+def _rebuild(spec: mujoco.MjSpec, params: TyreParams, config, f: Formulation) -> None:
+    """Replaces the element tendons (inextensible, relrot); adds the constraints."""
+    belt, m = config.belt, config.m
+    a = belt.dofs_per_node
     if not (f.inextensible or f.relative_rotation):
         return
     from tyremjc.model import element_tendons

@@ -1,21 +1,29 @@
 """Batched drop simulations: parameter sweeps through ``mujoco.rollout`` across cores.
 
-A sweep is a list of :class:`DropCase` (tyre parameters and drop height) simulated with
-one :class:`~tyremjc.model.TyreModelConfig`. Every case gets its own compiled model (the
-pressure and the stiffness live in tendon and joint springs), all of one size, so that
-``mujoco.rollout`` steps them in a thread pool in C without the GIL; the drop height is
-only the initial state. All models share one timestep: the smallest automatic timestep of
-the cases (or ``config.timestep``), so that their samples line up.
+A sweep is a list of :class:`DropCase` (tyre parameters and drop height), each simulated as
+the drop test of :mod:`tyremjc.drop` (:class:`~tyremjc.drop.DropOptions`: rim mass and
+inertia, constant axle load, tread contact law, damping) with a chosen formulation and
+integrator. Every case gets its own compiled model (the pressure and the stiffness live in
+tendon and joint springs), all of one size, so that ``mujoco.rollout`` steps them in a
+thread pool in C without the GIL; the drop height is only the initial state, and the axle
+load enters as ``xfrc_applied`` through rollout's control input. All models share one
+timestep: the smallest automatic timestep of the cases (or ``DropOptions.timestep``), so
+that their samples line up.
 
-The drop: a free rim released with the tread ``drop_height`` above the floor (contact and
-gravity on), simulated for ``duration`` seconds. MuJoCo's automatic reset on instability is
-disabled in sweep models, so a diverging case shows up as a MuJoCo warning, a runaway
-speed (> 1e4 m/s or rad/s) or non-finite states, and raises
-:class:`~tyremjc.errors.SimulationDivergedError` naming it (the fastest case, when only a
-warning tells). Rollouts are chunked
+The drop runs for ``duration`` seconds (no rest detection). The models are those of
+:func:`tyremjc.drop.contact_spec`, with MuJoCo's automatic reset on instability disabled,
+so a diverging case shows up as a MuJoCo warning, a runaway speed (> 1e4 m/s or rad/s) or
+non-finite states, and raises :class:`~tyremjc.errors.SimulationDivergedError` naming it
+(the fastest case, when only a warning tells). Rollouts are chunked
 (``SweepOptions.chunk_steps``) to bound the state buffer; the solver warmstart restarts at
 chunk boundaries, so results equal a serial ``mj_step`` loop to solver tolerance, not
 bitwise (one chunk, the default for short sweeps, is bitwise equal).
+
+Example::
+
+    cases = sweep.grid(pressure=(180e3, 220e3, 260e3), drop_height=(0.01, 0.02))
+    result = sweep.run(cases, DropOptions(m=64), SweepOptions(nthread=2), formulation="fast")
+    result.peak_deflection  # (6,) [m]
 """
 
 from __future__ import annotations
@@ -32,10 +40,12 @@ import numpy as np
 from mujoco import rollout
 
 from tyremjc import _naming as names
+from tyremjc.drop import DropOptions
+from tyremjc.drop import contact_spec
+from tyremjc.drop import lowest_tread_offset
 from tyremjc.errors import SimulationDivergedError
-from tyremjc.model import RimMount
+from tyremjc.model import Integrator
 from tyremjc.model import TyreModelConfig
-from tyremjc.model import build_spec
 from tyremjc.params import TyreParams
 
 __all__ = [
@@ -44,9 +54,9 @@ __all__ = [
     "SweepOptions",
     "SweepResult",
     "build_models",
-    "drop_config",
     "grid",
     "initial_states",
+    "model_config",
     "run",
     "scaling",
 ]
@@ -55,6 +65,8 @@ __all__ = [
 _CHUNK_BYTES = 64 * 2**20
 # A joint speed above this means the simulation ran away [m/s, rad/s].
 _MAX_SPEED = 1e4
+_XFRC = mujoco.mjtState.mjSTATE_XFRC_APPLIED
+_FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -63,11 +75,12 @@ class DropCase:
 
     Attributes:
         params: Tyre parameters.
-        drop_height: Clearance between tread and floor at release [m], >= 0.
+        drop_height: Clearance of the lowest tread point above the floor at release [m],
+            >= 0 (``DropOptions.height``).
     """
 
     params: TyreParams = dataclasses.field(default_factory=TyreParams)
-    drop_height: float = 0.05
+    drop_height: float = 0.02
 
     def __post_init__(self) -> None:
         """Validates the case."""
@@ -191,26 +204,32 @@ class ScalingResult:
         return self.wall_time[0] / self.wall_time
 
 
-def drop_config(config: TyreModelConfig | None = None) -> TyreModelConfig:
-    """The drop's configuration: ``config`` with a free rim and contact on.
+def model_config(
+    params: TyreParams,
+    drop: DropOptions,
+    *,
+    formulation: str = "exact",
+    integrator: Integrator | str = Integrator.IMPLICITFAST,
+) -> TyreModelConfig:
+    """The generator settings of a drop (``DropOptions.model_config``) with a formulation.
 
     Args:
-        config: Base configuration; None is the default beam+string m = 64 tyre with
-            sidewall damping 50 N s/m^2.
+        params: Tyre parameters.
+        drop: The drop test's options (rim, axle load, tread, damping, timestep).
+        formulation: Formulation string (:mod:`tyremjc.formulations`).
+        integrator: MuJoCo integrator.
 
     Returns:
-        The configuration with ``rim='free'``, ``contact=True`` and the scene (its floor).
+        The configuration; its rim sits at ``drop.height``.
     """
-    if config is None:
-        config = TyreModelConfig(sidewall_damping=50.0)
-    return config.replace(rim=RimMount.FREE, contact=True, scene=True)
+    return drop.model_config(params).replace(formulation=formulation, integrator=integrator)
 
 
 def grid(
     *,
     pressure: Sequence[float] | None = None,
     elastic_modulus: Sequence[float] | None = None,
-    drop_height: Sequence[float] = (0.05,),
+    drop_height: Sequence[float] = (0.02,),
     base: TyreParams | None = None,
 ) -> tuple[DropCase, ...]:
     """The full-factorial grid of cases (pressure fastest-varying last).
@@ -250,55 +269,71 @@ def _check_cases(cases: Sequence[DropCase]) -> tuple[DropCase, ...]:
 
 
 def build_models(
-    cases: Sequence[DropCase], config: TyreModelConfig
+    cases: Sequence[DropCase],
+    drop: DropOptions | None = None,
+    *,
+    formulation: str = "exact",
+    integrator: Integrator | str = Integrator.IMPLICITFAST,
 ) -> tuple[list[mujoco.MjModel], float]:
-    """Compiles one model per distinct parameter set, at a common timestep.
+    """Compiles one drop model per distinct parameter set, at a common timestep.
 
     Args:
         cases: The sweep.
-        config: The drop configuration (see :func:`drop_config`).
+        drop: Drop options (the default drop test if None); ``height`` is per case.
+        formulation: Formulation string.
+        integrator: MuJoCo integrator.
 
     Returns:
         (one model per case (cases with equal parameters share it), the timestep [s]).
     """
     cases = _check_cases(cases)
-    config = drop_config(config)
+    drop = drop or DropOptions()
+    kw = {"formulation": formulation, "integrator": integrator}
     distinct = list(dict.fromkeys(c.params for c in cases))
-    if config.timestep is None:
-        h = min(float(build_spec(p, config).option.timestep) for p in distinct)
+    if drop.timestep is None:
+        h = min(
+            float(contact_spec(p, model_config(p, drop, **kw)).option.timestep) for p in distinct
+        )
     else:
-        h = config.timestep
-    fixed = config.replace(timestep=h)
+        h = drop.timestep
     compiled = {}
     for p in distinct:
-        model = build_spec(p, fixed).compile()
-        model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
-        compiled[p] = model
+        config = model_config(p, drop, **kw).replace(timestep=h)
+        compiled[p] = contact_spec(p, config).compile()
     return [compiled[c.params] for c in cases], h
 
 
-def _contact_height(params: TyreParams, config: TyreModelConfig) -> float:
-    return params.radius + config.tread.radius
+def _contact_height(params: TyreParams, drop: DropOptions) -> float:
+    """Axle height at which the undeformed tread touches the floor, R + tread radius [m]."""
+    return params.radius + drop.tread.radius
 
 
 def initial_states(
-    models: Sequence[mujoco.MjModel], cases: Sequence[DropCase], config: TyreModelConfig
+    models: Sequence[mujoco.MjModel], cases: Sequence[DropCase], drop: DropOptions | None = None
 ) -> np.ndarray:
-    """Full-physics initial states: the reference shape, axle at the release height.
+    """Full-physics initial states: the reference shape at rest, tread at the drop height.
 
     Returns:
         States, shape (n_cases, nstate) (``mjSTATE_FULLPHYSICS``).
     """
-    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    drop = drop or DropOptions()
     out = []
     for model, case in zip(models, cases, strict=True):
         data = mujoco.MjData(model)
         adr = model.jnt_qposadr[model.joint(names.RIM_FREE_JOINT).id]
-        data.qpos[adr + 2] = _contact_height(case.params, config) + case.drop_height
-        state = np.empty(mujoco.mj_stateSize(model, spec))
-        mujoco.mj_getState(model, data, state, spec)
+        offset = lowest_tread_offset(case.params, drop.m, drop.tread.radius)
+        data.qpos[adr + 2] = case.drop_height - offset
+        state = np.empty(mujoco.mj_stateSize(model, _FULL))
+        mujoco.mj_getState(model, data, state, _FULL)
         out.append(state)
     return np.array(out)
+
+
+def _axle_load_control(model: mujoco.MjModel, load: float) -> np.ndarray:
+    """xfrc_applied with the constant downward axle load on the rim, (1, 1, 6 nbody)."""
+    xfrc = np.zeros((model.nbody, 6))
+    xfrc[model.body(names.RIM).id, 2] = -load
+    return xfrc.reshape(1, 1, -1)
 
 
 def _chunk(options: SweepOptions, n_cases: int, nstate: int, nstep: int) -> int:
@@ -340,33 +375,41 @@ def _check_chunk(
 
 def run(
     cases: Sequence[DropCase],
-    config: TyreModelConfig | None = None,
+    drop: DropOptions | None = None,
     options: SweepOptions | None = None,
+    *,
+    formulation: str = "exact",
+    integrator: Integrator | str = Integrator.IMPLICITFAST,
 ) -> SweepResult:
     """Simulates every case of a sweep with ``mujoco.rollout``.
 
     Args:
         cases: The sweep (e.g. from :func:`grid`).
-        config: Drop configuration; made a free-rim contact drop by :func:`drop_config`.
+        drop: Drop options (the default drop test if None); ``height`` and ``duration``
+            are replaced by the cases' drop heights and ``options.duration``.
         options: Duration, sampling, threads, chunking.
+        formulation: Formulation string (:mod:`tyremjc.formulations`).
+        integrator: MuJoCo integrator.
 
     Returns:
         The recorded drops.
 
     Raises:
-        SimulationDivergedError: If a case's state becomes non-finite.
+        SimulationDivergedError: If a case diverges.
     """
     cases = _check_cases(cases)
-    config = drop_config(config)
+    drop = drop or DropOptions()
     options = options or SweepOptions()
-    models, h = build_models(cases, config)
+    models, h = build_models(cases, drop, formulation=formulation, integrator=integrator)
     model0 = models[0]
     nstep = int(math.ceil(options.duration / h - 1e-9))
     every = max(1, int(round(options.sample_interval / h)))
-    state = initial_states(models, cases, config)
+    state = initial_states(models, cases, drop)
+    control = _axle_load_control(model0, drop.axle_load)
     nstate = state.shape[1]
-    qz = 1 + model0.jnt_qposadr[model0.joint(names.RIM_FREE_JOINT).id] + 2
-    vz = 1 + model0.nq + model0.jnt_dofadr[model0.joint(names.RIM_FREE_JOINT).id] + 2
+    free = model0.joint(names.RIM_FREE_JOINT).id
+    qz = 1 + model0.jnt_qposadr[free] + 2
+    vz = 1 + model0.nq + model0.jnt_dofadr[free] + 2
     vel0 = 1 + model0.nq
     chunk = _chunk(options, len(cases), nstate, nstep)
     n_threads = max(1, options.nthread)
@@ -379,9 +422,12 @@ def run(
         while done < nstep:
             steps = min(chunk, nstep - done)
             start = time.perf_counter()
-            out, _ = pool.rollout(models, datas, state, nstep=steps)
+            out, _ = pool.rollout(
+                models, datas, state, control, control_spec=_XFRC.value, nstep=steps
+            )
             wall += time.perf_counter() - start
-            _check_chunk(out, datas, cases, slice(vel0, vel0 + model0.nv), (done + steps) * h, h)
+            vel = slice(vel0, vel0 + model0.nv)
+            _check_chunk(out, datas, cases, vel, (done + steps) * h, h)
             idx = np.arange(done + 1, done + steps + 1)
             take = np.flatnonzero(idx % every == 0)
             samples_t.append(out[0, take, 0])
@@ -389,15 +435,12 @@ def run(
             samples_v.append(out[:, take, vz].T)
             state = out[:, -1, :].copy()
             done += steps
-    t = np.concatenate(samples_t)
-    z = np.concatenate(samples_z).T
-    v = np.concatenate(samples_v).T
     return SweepResult(
         cases=cases,
-        time=t,
-        rim_height=z,
-        rim_velocity=v,
-        contact_height=np.array([_contact_height(c.params, config) for c in cases]),
+        time=np.concatenate(samples_t),
+        rim_height=np.concatenate(samples_z).T,
+        rim_velocity=np.concatenate(samples_v).T,
+        contact_height=np.array([_contact_height(c.params, drop) for c in cases]),
         timestep=h,
         steps=nstep,
         wall_time=wall,
@@ -407,9 +450,11 @@ def run(
 
 def scaling(
     cases: Sequence[DropCase],
-    config: TyreModelConfig | None = None,
+    drop: DropOptions | None = None,
     options: SweepOptions | None = None,
     *,
+    formulation: str = "exact",
+    integrator: Integrator | str = Integrator.IMPLICITFAST,
     threads: Sequence[int] = (1, 2),
     repeat: int = 3,
 ) -> ScalingResult:
@@ -431,7 +476,13 @@ def scaling(
     steps = {}
     for _ in range(repeat):
         for t in threads:
-            result = run(cases, config, dataclasses.replace(options, nthread=t))
+            result = run(
+                cases,
+                drop,
+                dataclasses.replace(options, nthread=t),
+                formulation=formulation,
+                integrator=integrator,
+            )
             best[t] = min(best[t], result.wall_time)
             steps[t] = len(result.cases) * result.steps
     wall = np.array([best[t] for t in threads])
