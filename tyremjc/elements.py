@@ -23,10 +23,9 @@ Element frame: from node i to node j = i + 1, local u along the chord, v normal 
 
 from __future__ import annotations
 
-import enum
-
 import numpy as np
 
+from tyremjc._enums import ChoiceEnum
 from tyremjc.params import TyreParams
 
 __all__ = [
@@ -51,7 +50,7 @@ __all__ = [
 ]
 
 
-class Belt(enum.Enum):
+class Belt(ChoiceEnum):
     """Belt discretisation (the ``--belt`` choice)."""
 
     TRUSS = "truss"
@@ -68,36 +67,12 @@ class Belt(enum.Enum):
         """Whether the nodes carry a rotation DOF (beam belts)."""
         return self is not Belt.TRUSS
 
-    @classmethod
-    def parse(cls, value: Belt | str) -> Belt:
-        """Returns the belt for an enum member or its name ('truss', 'beam', 'beamstring')."""
-        if isinstance(value, Belt):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"belt must be one of {[b.value for b in cls]}, got {value!r}."
-            ) from None
 
-
-class Mass(enum.Enum):
+class Mass(ChoiceEnum):
     """Mass discretisation (the ``--mass`` choice)."""
 
     CONSISTENT = "consistent"
     LUMPED = "lumped"
-
-    @classmethod
-    def parse(cls, value: Mass | str) -> Mass:
-        """Returns the mass model for an enum member or its name."""
-        if isinstance(value, Mass):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"mass must be one of {[b.value for b in cls]}, got {value!r}."
-            ) from None
 
 
 def validate_m(m: int) -> int:

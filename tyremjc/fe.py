@@ -32,7 +32,6 @@ scipy.linalg.eig_banded on :math:`M^{-1/2} K M^{-1/2}`) and ``bloch``.
 from __future__ import annotations
 
 import dataclasses
-import enum
 
 import numpy as np
 import scipy.linalg
@@ -41,6 +40,7 @@ import scipy.sparse.linalg
 
 from tyremjc import elements
 from tyremjc import modeid
+from tyremjc._enums import ChoiceEnum
 from tyremjc.elements import Belt
 from tyremjc.elements import Mass
 from tyremjc.params import TyreParams
@@ -66,25 +66,13 @@ __all__ = [
 _SPARSE_SIGMA = -((2.0 * np.pi) ** 2)
 
 
-class Solver(enum.Enum):
+class Solver(ChoiceEnum):
     """Eigen-solver of :func:`solve_modes` (the ``--solver`` choice)."""
 
     DENSE = "dense"
     SPARSE = "sparse"
     BANDED = "banded"
     BLOCH = "bloch"
-
-    @classmethod
-    def parse(cls, value: Solver | str) -> Solver:
-        """Returns the solver for an enum member or its name."""
-        if isinstance(value, Solver):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"solver must be one of {[s.value for s in cls]}, got {value!r}."
-            ) from None
 
 
 def _check_params(params: TyreParams) -> None:

@@ -39,7 +39,6 @@ and group with :mod:`tyremjc.modeid`.
 from __future__ import annotations
 
 import dataclasses
-import enum
 
 import mujoco
 import numpy as np
@@ -48,6 +47,7 @@ import scipy.sparse
 
 from tyremjc import colored_fd
 from tyremjc import modeid
+from tyremjc._enums import ChoiceEnum
 from tyremjc.elements import Belt
 from tyremjc.model import RimMount
 from tyremjc.model import TyreModelConfig
@@ -73,23 +73,16 @@ _COLORED_MIN_NV = 384
 _CLUSTER_RTOL = 1e-7
 
 
-class ModalMethod(enum.Enum):
+class ModalMethod(ChoiceEnum):
     """How the linear model is obtained."""
 
     TRANSITION = "transition"
     INVERSE = "inverse"
 
     @classmethod
-    def parse(cls, value: ModalMethod | str) -> ModalMethod:
-        """Returns the method for an enum member or its name."""
-        if isinstance(value, ModalMethod):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"method must be one of {[v.value for v in cls]}, got {value!r}."
-            ) from None
+    def label(cls) -> str:
+        """The parameter name in error messages."""
+        return "method"
 
 
 @dataclasses.dataclass(frozen=True)

@@ -43,7 +43,6 @@ n are radial (lower) and tangential (higher). ``rank`` gives the pure frequency 
 from __future__ import annotations
 
 import dataclasses
-import enum
 import math
 
 import numpy as np
@@ -51,6 +50,7 @@ import numpy.typing as npt
 import scipy.sparse
 
 from tyremjc import reference
+from tyremjc._enums import ChoiceEnum
 from tyremjc.params import TyreParams
 
 __all__ = [
@@ -72,23 +72,11 @@ GROUP_NAMES = ("radial", "tangential", "rotation")
 DEFAULT_CLUSTER_RTOL = 1e-6
 
 
-class Grouping(enum.Enum):
+class Grouping(ChoiceEnum):
     """How modal groups are assigned within each modal number n."""
 
     BRANCH = "branch"
     RANK = "rank"
-
-    @classmethod
-    def parse(cls, value: Grouping | str) -> Grouping:
-        """Returns the grouping for an enum member or its name ('branch', 'rank')."""
-        if isinstance(value, Grouping):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"grouping must be one of {[g.value for g in cls]}, got {value!r}."
-            ) from None
 
 
 def multiplicity(n: int, m: int) -> int:

@@ -26,7 +26,6 @@ Writing MJCF files (with full precision) is :mod:`tyremjc.mjcf_io`'s job.
 from __future__ import annotations
 
 import dataclasses
-import enum
 import math
 
 import mujoco
@@ -34,6 +33,7 @@ import numpy as np
 
 from tyremjc import _naming as names
 from tyremjc import elements
+from tyremjc._enums import ChoiceEnum
 from tyremjc.elements import Belt
 from tyremjc.params import TyreParams
 
@@ -56,7 +56,7 @@ __all__ = [
 ]
 
 
-class RimMount(enum.Enum):
+class RimMount(ChoiceEnum):
     """How the rim is held (the ``--rim`` choice)."""
 
     FIXED = "fixed"
@@ -64,19 +64,12 @@ class RimMount(enum.Enum):
     RIG = "rig"
 
     @classmethod
-    def parse(cls, value: RimMount | str) -> RimMount:
-        """Returns the mount for an enum member or its name."""
-        if isinstance(value, RimMount):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"rim must be one of {[r.value for r in cls]}, got {value!r}."
-            ) from None
+    def label(cls) -> str:
+        """The parameter name in error messages."""
+        return "rim"
 
 
-class Pretension(enum.Enum):
+class Pretension(ChoiceEnum):
     """How the belt carries the inflation pretension (the ``--pretension`` choice).
 
     ``string``: the paper's string element (eq. B3), stiffness T/l on the normal
@@ -91,20 +84,8 @@ class Pretension(enum.Enum):
     INFLATED = "inflated"
     NONE = "none"
 
-    @classmethod
-    def parse(cls, value: Pretension | str) -> Pretension:
-        """Returns the pretension for an enum member or its name."""
-        if isinstance(value, Pretension):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"pretension must be one of {[p.value for p in cls]}, got {value!r}."
-            ) from None
 
-
-class Integrator(enum.Enum):
+class Integrator(ChoiceEnum):
     """MuJoCo integrators that the generator may select."""
 
     EULER = "euler"
@@ -116,18 +97,6 @@ class Integrator(enum.Enum):
     def mjt(self) -> mujoco.mjtIntegrator:
         """The MuJoCo enum value."""
         return getattr(mujoco.mjtIntegrator, f"mjINT_{self.name}")
-
-    @classmethod
-    def parse(cls, value: Integrator | str) -> Integrator:
-        """Returns the integrator for an enum member or its name."""
-        if isinstance(value, Integrator):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"integrator must be one of {[i.value for i in cls]}, got {value!r}."
-            ) from None
 
 
 def _check_positive(obj: object, *fields_: str) -> None:

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import enum
 import functools
 import math
 import os
@@ -39,6 +38,7 @@ import numpy as np
 import numpy.typing as npt
 
 from tyremjc import _naming as names
+from tyremjc._enums import ChoiceEnum
 from tyremjc.video import ffmpeg_path as ffmpeg_path
 from tyremjc.video import mode_name as mode_name
 from tyremjc.video import parse_modes as parse_modes
@@ -92,24 +92,12 @@ class GLUnavailableError(RuntimeError):
     """No OpenGL context could be created with the selected ``MUJOCO_GL`` back-end."""
 
 
-class Track(enum.Enum):
+class Track(ChoiceEnum):
     """What the computed camera follows: nothing, the rim, or the rim's x only (rolling)."""
 
     FIXED = "fixed"
     RIM = "rim"
     RIM_X = "rim_x"
-
-    @classmethod
-    def parse(cls, value: Track | str) -> Track:
-        """Returns the tracking mode for an enum member or its name."""
-        if isinstance(value, Track):
-            return value
-        try:
-            return cls(str(value).lower())
-        except ValueError:
-            raise ValueError(
-                f"track must be one of {[t.value for t in cls]}, got {value!r}."
-            ) from None
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
