@@ -216,7 +216,7 @@ def test_stable_at_documented_timestep(params, formulation, integrator):
 def test_fast_m64_stable_at_documented_timestep(params):
     config = TyreModelConfig(m=64, formulation="fast")
     model = build_model(params, config)
-    assert 1.5e-4 < model.opt.timestep < 1.7e-4  # documented: 1.6e-4 s
+    assert 1.75e-4 < model.opt.timestep < 1.85e-4  # documented: 1.8e-4 s
     assert _transition_radius(model) <= 1.0 + 1e-9
 
 

@@ -98,7 +98,7 @@ PRESETS = {"fast": "inextensible+relrot+jointdamp"}
 #: Constant impedance (solimp dmin = dmax) of the inextensibility constraints [-].
 CONSTRAINT_IMPEDANCE = 0.999
 #: Automatic timestep of the explicit-stiffness integrators: this share of the stable one.
-STABILITY_SAFETY = 0.75
+STABILITY_SAFETY = 0.85
 #: ... and at most this over omega of radial n = 10: semi-implicit Euler then advances that
 #: mode's phase by (omega h)^2 / 24 = 0.84 % too fast [-].
 EXPLICIT_ACCURACY = 0.45
