@@ -311,3 +311,18 @@ def test_cli_video(capsys, tmp_path):
     with Image.open(path) as im:
         # 0.05 s of simulation at 0.1x speed and 10 fps: 0.5 s of video, 5 or 6 frames.
         assert im.size == (640, 480) and 5 <= im.n_frames <= 6
+
+
+def test_fast_formulation_drop_settles_near_the_exact_one():
+    """The fast formulation (issue 9) as a drop option: same physics within its stated cost."""
+    exact = drop.drop_test(options=DropOptions(m=_M, duration=0.6))
+    fast = drop.drop_test(options=DropOptions(m=_M, duration=0.6, formulation="fast"))
+    assert fast.summary()["formulation"] == "inextensible+relrot+jointdamp"  # canonical
+    assert fast.timestep > 5 * exact.timestep
+    # Static load carried by the ground the same (rim + load + belt weight).
+    np.testing.assert_allclose(fast.footprint.sum(), exact.footprint.sum(), rtol=2e-3)
+    # relrot lets the tread turn with the relative rotation: the deflection differs by
+    # up to about 20 % (docs/performance.md).
+    assert abs(fast.static_deflection / exact.static_deflection - 1) < 0.25
+    with pytest.raises(ValueError, match="formulation"):
+        DropOptions(formulation="quantum")

@@ -136,6 +136,8 @@ class DropOptions:
         qpos_interval: Time between recorded ``qpos`` frames (for videos) [s]; None records
             none.
         gravity: Gravitational acceleration [m/s^2].
+        formulation: ``exact`` (the lumped FE twin) or a faster formulation of
+            :mod:`tyremjc.formulations` (e.g. ``fast``), with its own automatic timestep.
     """
 
     height: float = 0.02
@@ -155,9 +157,14 @@ class DropOptions:
     record_interval: float = 1e-4
     qpos_interval: float | None = None
     gravity: float = 9.81
+    formulation: str = "exact"
 
     def __post_init__(self) -> None:
         """Validates every field; each error names its field."""
+        if self.formulation != "exact":
+            from tyremjc import formulations
+
+            object.__setattr__(self, "formulation", formulations.parse(self.formulation))
         object.__setattr__(self, "belt", Belt.parse(self.belt))
         mount = RimMount.parse(self.mount)
         if mount is RimMount.FIXED:
@@ -213,6 +220,7 @@ class DropOptions:
             rim_params=RimParams(mass=self.rim_mass, inertia=self.rim_inertia),
             height=self.height - lowest_tread_offset(params, self.m, self.tread.radius),
             gravity=self.gravity,
+            formulation=self.formulation,
         )
 
 
@@ -465,6 +473,7 @@ class DropResult:
             "belt": self.options.belt.value,
             "m": self.options.m,
             "mount": self.options.mount.value,
+            "formulation": self.options.formulation,
         }
 
     def series(self) -> dict[str, np.ndarray]:

@@ -93,6 +93,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=0.1,
         help="playback speed relative to real time (default 0.1: ten times slower)",
     )
+    p.add_argument(
+        "--formulation",
+        default=DropOptions.formulation,
+        help="belt formulation: exact (the FE twin) or a fast one of tyremjc.formulations, "
+        f"e.g. fast = inextensible+relrot+jointdamp (default {DropOptions.formulation})",
+    )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--out", metavar="DIR", default=None, help="write time series and summary")
     p.add_argument(
@@ -144,6 +150,7 @@ def options_from_args(args: argparse.Namespace) -> DropOptions:
         damping=args.damping,
         timestep=args.timestep,
         qpos_interval=qpos_interval,
+        formulation=args.formulation,
     )
 
 
