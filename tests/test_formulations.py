@@ -188,6 +188,20 @@ def test_hinge_damping_damps_radial_modes(params):
     assert 0.10 < zeta[10] < 0.15  # documented cost: about 12 % at n = 10
 
 
+def test_jointdamp_moves_beta_to_the_hinges(params):
+    config = TyreModelConfig(m=16, damping=2e-6, sidewall_damping=50.0, formulation="fast")
+    model = build_model(params, config)
+    assert model.tendon_damping.sum() == 0.0
+    hinge = model.joint("node_000_rotation").dofadr[0]
+    assert model.dof_damping[hinge] > 0.0
+    # The radial modes keep the exact model's damping (the high groups lose beta's).
+    for m in (64, 128):
+        base = {"m": m, "damping": 2e-6, "sidewall_damping": 2000.0}
+        exact = F.radial_damping(params, TyreModelConfig(**base))
+        fast = F.radial_damping(params, TyreModelConfig(**base, formulation="fast"))
+        np.testing.assert_allclose(fast, exact, rtol=1e-2)
+
+
 # Stability at the documented timestep ----------------------------------------------------------
 
 

@@ -31,17 +31,29 @@ formulation (``TyreModelConfig.formulation``) is a ``+``-joined list of levers, 
     The change of coordinates is exact for the stiffness (the element tendons are rewritten
     over the translations of nodes k-1..k+2 and the two hinges); only the rotary inertia is
     now attached to :math:`\psi`, which smooth (low-n) deformations barely move, so S can
-    push the rotation group down to the radial band for about 0.005 % of accuracy. Without S,
-    S is chosen by :func:`relative_scale`. Cost: the tread capsules turn with
-    :math:`\psi`, not with the section, so they do not lie flat in the contact patch (the
-    drop's peak deflection changes by a few percent; see the benchmark).
+    push the rotation group down to the radial band: at m = 64, S = 200 costs 0.005 % on top
+    of the 0.04 % of attaching the (tiny) true rotary inertia to :math:`\psi` instead of
+    :math:`\varphi`. Without a value S comes from :func:`relative_scale`. Cost: the tread
+    capsules turn with :math:`\psi`, not with the section, so they do not lie flat in the
+    contact patch and a contact moment no longer reaches the translations; in the default
+    drop test (m = 64) the peak deflection falls by about 10 % and the static one by 17 %.
 ``hingedamp=B``
     Joint damping :math:`c = B \cdot 8EI/l` on every hinge (implicit under all integrators),
     which stabilises the rotation group beyond :math:`2/\omega` at the price of damping
     the radial modes (zeta about 12 % at n = 10 for B = 5e-5 s).
+``jointdamp``
+    The stiffness-proportional damping beta (``TyreModelConfig.damping``) moves from the
+    tendons to the hinge joints: beta times each hinge's diagonal belt stiffness. Tendon
+    damping is explicit (it lowers the stable step) and implicitfast assembles its
+    derivatives every step (a fifth to a quarter of the step time at m = 64); joint damping
+    is implicit and free. The rotation group keeps its damping; the radial modes n <= 10
+    are unchanged to 0.1 % of their damping ratio, but the high radial and tangential
+    modes lose theirs (the sidewall damping remains). Putting beta K_jj on the slides too
+    would not be modal: it doubles the damping of the low radial modes at m = 128.
 
-``fast`` is ``inextensible+relrot``. The ``discrete`` integrator (implicit in stiffness)
-is chosen with ``TyreModelConfig.integrator`` and changes only the automatic timestep here.
+``fast`` is ``inextensible+relrot+jointdamp``. The ``discrete`` integrator (implicit in
+stiffness) is chosen with ``TyreModelConfig.integrator`` and changes only the automatic
+timestep here (:func:`timestep`).
 
 Every formulation is block-circulant like the exact belt, so :func:`spectrum` solves it per
 wave number exactly (Bloch): its frequencies, the stable timestep of the explicit
@@ -141,8 +153,8 @@ class Formulation:
             :func:`relative_scale` [-].
         hinge_damping: B of the hinge joint damping B * 8EI/l, >= 0 [s].
         joint_damping: Stiffness-proportional damping beta (``TyreModelConfig.damping``)
-            on the joints (beta times the diagonal belt stiffness of each joint) instead of
-            the tendons [-].
+            on the hinge joints (beta times each hinge's diagonal belt stiffness) instead
+            of the tendons [-].
     """
 
     inextensible: bool = False
@@ -367,7 +379,7 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
     if config.foundation:
         damp[:2] += config.damping * elements.foundation_node_stiffness(params, belt, m)[:2]
     if f.joint_damping and config.damping > 0:
-        damp += config.damping * _belt_diagonal(k_pos, nn, e, m, a, params, f)
+        damp[a - 1] += config.damping * _belt_diagonal(k_pos, nn, e, m, a, params, f)[a - 1]
     g_n = None
     if f.inextensible:
         g = _axial_coef(m, a)
@@ -625,7 +637,7 @@ def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
     scale = _inertia_scale(params, config, f)
     _rebuild(spec, params, config, f)
     if f.joint_damping and config.damping > 0:
-        _move_damping_to_joints(spec, config.damping)
+        _move_damping_to_joints(spec, config.damping, m)
     for i in range(m):
         body = spec.body(names.node_body_name(i))
         if scale != 1.0:
@@ -635,8 +647,9 @@ def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
             joint.damping[0] = joint.damping[0] + f.hinge_damping * hinge_stiffness(params, m)
 
 
-def _move_damping_to_joints(spec: mujoco.MjSpec, beta: float) -> None:
-    """Tendon damping beta k -> joint damping beta sum_t k_t c_tj^2 (the joint diagonal)."""
+def _move_damping_to_joints(spec: mujoco.MjSpec, beta: float, m: int) -> None:
+    """Tendon damping off; hinge damping beta sum_t k_t c_t^2 (the hinge's diagonal)."""
+    hinges = {names.node_joint_name(i, "rotation") for i in range(m)}
     diag: dict[str, float] = {}
     for tendon in spec.tendons:
         k = float(tendon.stiffness[0])
@@ -645,7 +658,8 @@ def _move_damping_to_joints(spec: mujoco.MjSpec, beta: float) -> None:
             continue
         for wrap in tendon.path:
             name = wrap.target.name
-            diag[name] = diag.get(name, 0.0) + k * float(wrap.coef) ** 2
+            if name in hinges:
+                diag[name] = diag.get(name, 0.0) + k * float(wrap.coef) ** 2
     for name, value in diag.items():
         joint = spec.joint(name)
         joint.damping[0] = joint.damping[0] + beta * value
