@@ -157,3 +157,10 @@ def test_parameters_change_the_drop():
     assert not np.array_equal(out.rim_height[0], out.rim_height[1])
     # A stiffer belt deflects less.
     assert out.peak_deflection[1] < out.peak_deflection[0]
+
+
+def test_formulation_defaults_to_the_drop_options():
+    drop = DropOptions(m=16, formulation="inextensible")
+    config = sweep.model_config(TyreParams(), drop)
+    assert config.formulation == "inextensible"
+    assert sweep.model_config(TyreParams(), drop, formulation="exact").formulation == "exact"

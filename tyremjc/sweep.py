@@ -208,7 +208,7 @@ def model_config(
     params: TyreParams,
     drop: DropOptions,
     *,
-    formulation: str = "exact",
+    formulation: str | None = None,
     integrator: Integrator | str = Integrator.IMPLICITFAST,
 ) -> TyreModelConfig:
     """The generator settings of a drop (``DropOptions.model_config``) with a formulation.
@@ -216,13 +216,15 @@ def model_config(
     Args:
         params: Tyre parameters.
         drop: The drop test's options (rim, axle load, tread, damping, timestep).
-        formulation: Formulation string (:mod:`tyremjc.formulations`).
+        formulation: Formulation string (:mod:`tyremjc.formulations`); None keeps
+            ``drop.formulation``.
         integrator: MuJoCo integrator.
 
     Returns:
         The configuration; its rim sits at ``drop.height``.
     """
-    return drop.model_config(params).replace(formulation=formulation, integrator=integrator)
+    config = drop.model_config(params).replace(integrator=integrator)
+    return config if formulation is None else config.replace(formulation=formulation)
 
 
 def grid(
@@ -272,7 +274,7 @@ def build_models(
     cases: Sequence[DropCase],
     drop: DropOptions | None = None,
     *,
-    formulation: str = "exact",
+    formulation: str | None = None,
     integrator: Integrator | str = Integrator.IMPLICITFAST,
 ) -> tuple[list[mujoco.MjModel], float]:
     """Compiles one drop model per distinct parameter set, at a common timestep.
@@ -280,7 +282,7 @@ def build_models(
     Args:
         cases: The sweep.
         drop: Drop options (the default drop test if None); ``height`` is per case.
-        formulation: Formulation string.
+        formulation: Formulation string; None keeps ``drop.formulation``.
         integrator: MuJoCo integrator.
 
     Returns:
@@ -378,7 +380,7 @@ def run(
     drop: DropOptions | None = None,
     options: SweepOptions | None = None,
     *,
-    formulation: str = "exact",
+    formulation: str | None = None,
     integrator: Integrator | str = Integrator.IMPLICITFAST,
 ) -> SweepResult:
     """Simulates every case of a sweep with ``mujoco.rollout``.
@@ -388,7 +390,8 @@ def run(
         drop: Drop options (the default drop test if None); ``height`` and ``duration``
             are replaced by the cases' drop heights and ``options.duration``.
         options: Duration, sampling, threads, chunking.
-        formulation: Formulation string (:mod:`tyremjc.formulations`).
+        formulation: Formulation string (:mod:`tyremjc.formulations`); None keeps
+            ``drop.formulation``.
         integrator: MuJoCo integrator.
 
     Returns:
@@ -453,7 +456,7 @@ def scaling(
     drop: DropOptions | None = None,
     options: SweepOptions | None = None,
     *,
-    formulation: str = "exact",
+    formulation: str | None = None,
     integrator: Integrator | str = Integrator.IMPLICITFAST,
     threads: Sequence[int] = (1, 2),
     repeat: int = 3,
