@@ -227,6 +227,19 @@ def test_stable_at_documented_timestep(params, formulation, integrator):
     assert _transition_radius(build_model(params, over)) > 1.0 + 1e-6
 
 
+@pytest.mark.parametrize("formulation", ["exact", "inextensible+rotary=16"])
+@pytest.mark.parametrize("integrator", ["implicitfast", "euler"])
+def test_stable_step_bound_is_tight_with_tendon_damping(params, formulation, integrator):
+    # beta K on the tendons: explicit under Euler; its node blocks implicit under
+    # implicitfast. The Bloch bound brackets MuJoCo's own map to +-3 %.
+    config = TyreModelConfig(
+        m=16, formulation=formulation, integrator=integrator, damping=2e-5, sidewall_damping=50.0
+    )
+    h = F.stable_timestep(params, config)
+    assert _transition_radius(build_model(params, config.replace(timestep=0.97 * h))) <= 1.0
+    assert _transition_radius(build_model(params, config.replace(timestep=1.03 * h))) > 1.0
+
+
 def test_fast_m64_stable_at_documented_timestep(params):
     config = TyreModelConfig(m=64, formulation="fast")
     model = build_model(params, config)

@@ -379,7 +379,7 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
     if config.foundation:
         damp[:2] += config.damping * elements.foundation_node_stiffness(params, belt, m)[:2]
     if f.joint_damping and config.damping > 0:
-        damp[a - 1] += config.damping * _belt_diagonal(k_pos, nn, e, m, a, params, f)[a - 1]
+        damp[a - 1] += config.damping * _belt_bloch(k_pos, nn, e, m, a, params, f)[1][a - 1, a - 1]
     g_n = None
     if f.inextensible:
         g = _axial_coef(m, a)
@@ -396,8 +396,12 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
     return k_n, mass, damp, g_n
 
 
-def _belt_diagonal(k_el, nn, e, m, a, params, f) -> np.ndarray:
-    """Diagonal of the assembled belt (tendon) stiffness per joint kind, joint coords (a,)."""
+def _belt_bloch(k_el, nn, e, m, a, params, f) -> tuple[np.ndarray, np.ndarray]:
+    """Belt (tendon) stiffness per wave number in joint coordinates, and its lag-0 block.
+
+    Returns:
+        (K_belt(n), shape (n, a, a); the node self-block of the assembled matrix, (a, a)).
+    """
     k_b = k_el[:a, :a] + k_el[a:, a:] + k_el[:a, a:] * e + k_el[:a, a:].T * np.conj(e)
     if f.relative_rotation:
         s = _stencil(params, m, a)
@@ -407,8 +411,25 @@ def _belt_diagonal(k_el, nn, e, m, a, params, f) -> np.ndarray:
         k_b = np.conj(np.swapaxes(t_n, 1, 2)) @ k_b @ t_n
     # Lag-0 term of the inverse DFT over all m wave numbers (n and m - n alike).
     weight = np.array([modeid.multiplicity(int(n), m) for n in nn], dtype=float)
-    diag = np.einsum("n,nii->i", weight, k_b).real / m
-    return diag
+    block = np.einsum("n,nij->ij", weight, k_b) / m
+    return k_b, 0.5 * (block + np.conj(block.T)).real
+
+
+def _tendon_damping(params: TyreParams, config, f: Formulation) -> tuple[np.ndarray, np.ndarray]:
+    """Tendon damping beta K_belt(n) and its node self-block (zeros without any)."""
+    from tyremjc.model import pretension_tendons
+
+    a, m = config.belt.dofs_per_node, config.m
+    beta = 0.0 if f.joint_damping else config.damping
+    k_pos = np.zeros((2 * a, 2 * a))
+    for v, k in _stiffness_pieces(params, config, f.inextensible) + pretension_tendons(
+        params, config
+    ):
+        k_pos += max(k, 0.0) * np.outer(v, v)
+    nn = np.arange(m // 2 + 1)
+    e = np.exp(2j * np.pi * nn / m)[:, None, None]
+    k_b, block = _belt_bloch(k_pos, nn, e, m, a, params, f)
+    return beta * k_b, beta * block
 
 
 def _reduce(k_n, g_n):
@@ -524,15 +545,18 @@ def radial_damping(params: TyreParams, config, *, n_max: int = MODAL_N_MAX) -> n
     return np.array(out)
 
 
-def _spectral_radius(k_n, mass, damp, z, h: float) -> float:
-    """Largest |eigenvalue| of the semi-implicit Euler map (joint damping implicit)."""
+def _spectral_radius(k_n, mass, c_implicit, c_total, z, h: float) -> float:
+    """Largest |eigenvalue| of the semi-implicit Euler map with partly implicit damping.
+
+    v+ = v + h (M + h C_imp)^-1 (-K q - C v), q+ = q + h v+, per wave number.
+    """
     zh = np.conj(np.swapaxes(z, 1, 2))
-    kr, mr, cr = zh @ k_n @ z, zh @ (mass[:, None] * z), zh @ (damp[:, None] * z)
+    kr, mr = zh @ k_n @ z, zh @ (mass[:, None] * z)
+    ci, ct = zh @ c_implicit @ z, zh @ c_total @ z
     r = kr.shape[1]
     eye = np.broadcast_to(np.eye(r), kr.shape)
-    minv = np.linalg.inv(mr + h * cr)
-    # v+ = v + h Minv (-K q - C v); q+ = q + h v+
-    avq, avv = -h * minv @ kr, eye - h * minv @ cr
+    minv = np.linalg.inv(mr + h * ci)
+    avq, avv = -h * minv @ kr, eye - h * minv @ ct
     top = np.concatenate([eye + h * avq, h * avv], axis=2)
     bottom = np.concatenate([avq, avv], axis=2)
     a = np.concatenate([top, bottom], axis=1)
@@ -542,34 +566,42 @@ def _spectral_radius(k_n, mass, damp, z, h: float) -> float:
 def stable_timestep(params: TyreParams, config, *, rtol: float = 1e-3) -> float:
     """Largest stable step of the explicit-stiffness integrators for the linear belt [s].
 
-    Semi-implicit Euler with the joint damping (sidewall, hinge) implicit and the tendon
-    damping beta K explicit, on a fixed rim, with the constraints held exactly; found by
-    bisection on the spectral radius of the per-wave-number map. Contact and the soft
-    constraints' own dynamics (stable for timeconst >= 2 h) are not part of it.
+    Semi-implicit Euler on a fixed rim with the constraints held exactly, as MuJoCo does
+    it: joint damping (sidewall, hinge) implicit; the tendon damping beta K explicit, but
+    under implicit and implicitfast its part inside the mass matrix's sparsity (each node's
+    own block) implicit. Found by bisection on the spectral radius of the per-wave-number
+    map. Contact and the soft constraints' own dynamics (stable for timeconst >= 2 h) are
+    not part of it.
 
     Returns:
         The step [s], to a relative tolerance rtol.
     """
+    from tyremjc.model import Integrator
+
     f = _config_formulation(config)
     k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
+    c_tendon, c_self = _tendon_damping(params, config, f)
+    joint = np.diag(damp).astype(complex)
+    c_total = joint + c_tendon
+    c_implicit = np.broadcast_to(joint, k_n.shape)
+    if config.integrator in (Integrator.IMPLICIT, Integrator.IMPLICITFAST):
+        c_implicit = c_implicit + c_self
+
+    def stable(h: float) -> bool:
+        return _spectral_radius(k_n, mass, c_implicit, c_total, z, h) <= 1.0 + 1e-9
+
     w = spectrum(params, config).omega_max
-    tendon_beta = 0.0 if f.joint_damping else config.damping
-    zeta = 0.5 * tendon_beta * w
-    lo = 0.5 * (2.0 / w) * (math.sqrt(1.0 + zeta * zeta) - zeta)
-    # Tendon damping beta K is explicit: bound it with the undamped-explicit formula and
-    # search only the joint-damping map above it.
-    if tendon_beta > 0:
-        return 2.0 * lo
+    zeta = 0.5 * (0.0 if f.joint_damping else config.damping) * w
+    lo = 0.5 * (2.0 / w) * (math.sqrt(1.0 + zeta * zeta) - zeta)  # stable: half the bound
+    while not stable(lo):
+        lo *= 0.5
     hi = 2.0 * lo
-    while _spectral_radius(k_n, mass, damp, z, hi) <= 1.0 + 1e-9 and hi < 1.0:
+    while stable(hi) and hi < 1.0:
         lo, hi = hi, 2.0 * hi
     while hi / lo > 1.0 + rtol:
         mid = math.sqrt(lo * hi)
-        if _spectral_radius(k_n, mass, damp, z, mid) <= 1.0 + 1e-9:
-            lo = mid
-        else:
-            hi = mid
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
     return lo
 
 
