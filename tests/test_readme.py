@@ -37,3 +37,11 @@ def test_readme_links_exist():
 def test_readme_has_no_placeholders():
     for placeholder in ("VALIDATION_TABLE", "DROP_SECTION", "PERF_SECTION", "TODO"):
         assert placeholder not in README, placeholder
+
+
+def test_python_example_runs(capsys):
+    code = README.split("```python", 1)[1].split("```", 1)[0]
+    exec(compile(code, "README.md", "exec"), {})
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == 6
+    assert lines[0].split()[0] == "71.03"  # the torsional mode of the beam+string belt
