@@ -430,11 +430,10 @@ def markdown(result: dict) -> str:
         "",
         "| m | case | h [s] | stable h, searched [s] | stable h, linear [s] | steps/s (worst) |"
         " RTF | memory [MB] | radial n<=10 max err | phase err n=10 at h | zeta n=10 |"
-        " drop max dz [mm] |",
-        "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        " numerical zeta n=10 | peak sinkage [mm] | drop max dz [mm] |",
+        "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in result["rows"]:
-        zeta = r.get("zeta_n10_simulated", r["zeta_n10"])
         lines.append(
             "| "
             + " | ".join(
@@ -449,7 +448,10 @@ def markdown(result: dict) -> str:
                     _cell(r["memory_mb"], ".2f"),
                     _cell(100 * r["radial_error_max"], ".3f") + " %",
                     _cell(100 * r.get("phase_error_n10", float("nan")), "+.2f") + " %",
-                    _cell(100 * zeta, ".2f") + " %",
+                    _cell(100 * r["zeta_n10"], ".2f") + " %",
+                    _cell(100 * r.get("zeta_n10_simulated", float("nan")), ".2f")
+                    + (" %" if "zeta_n10_simulated" in r else ""),
+                    _cell(r.get("peak_sink_mm"), ".2f"),
                     _cell(r.get("drop_dz_max_mm"), ".2f"),
                 ]
             )
