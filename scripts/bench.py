@@ -23,12 +23,9 @@ Example:
 from __future__ import annotations
 
 import argparse
-import datetime
 import json
 import os
 import pathlib
-import platform
-import re
 import time
 from collections.abc import Callable
 from collections.abc import Sequence
@@ -46,24 +43,11 @@ DEFAULT_M = (32, 64, 128, 256, 512, 1024)
 
 def machine_info() -> dict[str, str | int]:
     """CPU count, CPU model, date and library versions of this run."""
-    model = platform.processor() or "unknown"
-    try:
-        text = pathlib.Path("/proc/cpuinfo").read_text(encoding="utf-8")
-        found = re.search(r"^model name\s*:\s*(.+)$", text, flags=re.MULTILINE)
-        if found:
-            model = found.group(1).strip()
-    except OSError:
-        pass
-    nproc = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return {
-        "nproc": int(nproc or 0),
-        "cpu": model,
-        "date": datetime.date.today().isoformat(),
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default"),
-    }
+    return _sibling("_bench_common").machine_info(
+        numpy=np.__version__,
+        scipy=scipy.__version__,
+        blas_threads=os.environ.get("OPENBLAS_NUM_THREADS", "default"),
+    )
 
 
 def best_time(func: Callable[[], object], *, min_time: float, max_repeat: int) -> float:

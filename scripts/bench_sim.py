@@ -43,14 +43,12 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import datetime
 import json
 import math
 import os
 import pathlib
-import platform
-import re
 import resource
+import runpy
 import time
 from collections.abc import Sequence
 
@@ -111,24 +109,12 @@ QUICK_CASES = ("exact/implicitfast", "inextensible/implicitfast", "fast/implicit
 
 def machine_info() -> dict[str, str | int]:
     """CPU count, CPU model, date and library versions of this run."""
-    model = platform.processor() or "unknown"
-    try:
-        text = pathlib.Path("/proc/cpuinfo").read_text(encoding="utf-8")
-        found = re.search(r"^model name\s*:\s*(.+)$", text, flags=re.MULTILINE)
-        if found:
-            model = found.group(1).strip()
-    except OSError:
-        pass
-    nproc = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return {
-        "nproc": int(nproc or 0),
-        "cpu": model,
-        "date": datetime.date.today().isoformat(),
-        "python": platform.python_version(),
-        "mujoco": mujoco.__version__,
-        "numpy": np.__version__,
-        "load_average": " ".join(f"{x:.2f}" for x in os.getloadavg()),
-    }
+    common = runpy.run_path(str(pathlib.Path(__file__).with_name("_bench_common.py")))
+    return common["machine_info"](
+        mujoco=mujoco.__version__,
+        numpy=np.__version__,
+        load_average=" ".join(f"{x:.2f}" for x in os.getloadavg()),
+    )
 
 
 def case_config(case: Case, m: int, timestep: float | None = None) -> TyreModelConfig:
