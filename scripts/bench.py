@@ -26,6 +26,7 @@ import argparse
 import json
 import os
 import pathlib
+import sys
 import time
 from collections.abc import Callable
 from collections.abc import Sequence
@@ -233,6 +234,8 @@ def _sibling(name: str):
     path = pathlib.Path(__file__).with_name(f"{name}.py")
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
+    # Registered before it runs: dataclasses look their module up in sys.modules.
+    sys.modules[name] = module
     spec.loader.exec_module(module)
     return module
 
@@ -261,7 +264,8 @@ def _run_modal(args: argparse.Namespace) -> int:
 
 
 def _run_sim(args: argparse.Namespace) -> int:
-    return _sibling("bench_sim").main(args.rest)
+    rest = args.rest[1:] if args.rest[:1] == ["--"] else args.rest  # bench.py sim -- OPTIONS
+    return _sibling("bench_sim").main(rest)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
