@@ -13,6 +13,8 @@ import argparse
 import json
 import pathlib
 import sys
+from collections.abc import Sequence
+from typing import NamedTuple
 
 from tyremjc import drop
 from tyremjc.commands import add_belt_arguments
@@ -20,6 +22,42 @@ from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
 from tyremjc.drop import DropOptions
+
+
+class _FloatOption(NamedTuple):
+    """A float option whose default is a :class:`~tyremjc.drop.DropOptions` field."""
+
+    flag: str
+    field: str
+    help: str
+    default_format: str = ""  # format spec of the default in the help, e.g. "g"
+
+
+_RIM_OPTIONS = (
+    _FloatOption("--height", "height", "tread clearance above the floor at release [m]"),
+    _FloatOption("--rim-mass", "rim_mass", "rim mass [kg]"),
+    _FloatOption("--rim-inertia", "rim_inertia", "rim inertia about the axle [kg m^2]"),
+    _FloatOption("--load-n", "axle_load", "extra constant downward axle load [N]", "g"),
+)
+_RUN_OPTIONS = (
+    _FloatOption("--duration", "duration", "simulated time limit [s]"),
+    _FloatOption("--sidewall-damping", "sidewall_damping", "sidewall damping [N s/m^2]", "g"),
+    _FloatOption("--damping", "damping", "stiffness-proportional damping beta [s]", "g"),
+)
+
+
+def _add_float_options(
+    parser: argparse.ArgumentParser, defaults: DropOptions, options: Sequence[_FloatOption]
+) -> None:
+    """Adds each option, its default (also quoted in its help) taken from ``defaults``."""
+    for option in options:
+        default = getattr(defaults, option.field)
+        parser.add_argument(
+            option.flag,
+            type=float,
+            default=default,
+            help=f"{option.help} (default {default:{option.default_format}})",
+        )
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -32,27 +70,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "load) onto the floor under gravity; simulate until rest or --duration and report "
         "peak ground force, maximum and static deflection, bounces and the contact patch.",
     )
-    p.add_argument(
-        "--height",
-        type=float,
-        default=d.height,
-        help=f"tread clearance above the floor at release [m] (default {d.height})",
-    )
-    p.add_argument(
-        "--rim-mass", type=float, default=d.rim_mass, help=f"rim mass [kg] (default {d.rim_mass})"
-    )
-    p.add_argument(
-        "--rim-inertia",
-        type=float,
-        default=d.rim_inertia,
-        help=f"rim inertia about the axle [kg m^2] (default {d.rim_inertia})",
-    )
-    p.add_argument(
-        "--load-n",
-        type=float,
-        default=d.axle_load,
-        help=f"extra constant downward axle load [N] (default {d.axle_load:g})",
-    )
+    _add_float_options(p, d, _RIM_OPTIONS)
     p.add_argument(
         "--mount",
         choices=("free", "rig"),
@@ -61,24 +79,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     add_belt_arguments(p, belt=d.belt.value, m=d.m)
     add_params_argument(p)
-    p.add_argument(
-        "--duration",
-        type=float,
-        default=d.duration,
-        help=f"simulated time limit [s] (default {d.duration})",
-    )
-    p.add_argument(
-        "--sidewall-damping",
-        type=float,
-        default=d.sidewall_damping,
-        help=f"sidewall damping [N s/m^2] (default {d.sidewall_damping:g})",
-    )
-    p.add_argument(
-        "--damping",
-        type=float,
-        default=d.damping,
-        help=f"stiffness-proportional damping beta [s] (default {d.damping:g})",
-    )
+    _add_float_options(p, d, _RUN_OPTIONS)
     p.add_argument(
         "--timestep",
         type=float,
