@@ -430,6 +430,26 @@ def test_sidewalls_and_nodes_scale_the_string():
         g.node_length(0)
 
 
+@pytest.mark.parametrize("n_sidewalls", [1, 2, 3])
+@pytest.mark.parametrize("belt_radius", [None, 0.31])
+def test_node_force_and_stiffness_agree_with_the_separate_functions(n_sidewalls, belt_radius):
+    g = SidewallGeometry(n_sidewalls=n_sidewalls)
+    distances = np.linspace(0.1, 0.115, 8)
+    pressures = np.linspace(0.0, 3e5, 8)  # broadcast with the distances, zero included
+    args = (g, distances, pressures, 48)
+    force, stiffness = node_force_and_stiffness(*args, belt_radius=belt_radius)
+    np.testing.assert_array_equal(node_force(*args, belt_radius=belt_radius), force)
+    np.testing.assert_array_equal(node_stiffness(*args, belt_radius=belt_radius), stiffness)
+    ds = g.node_length(48, belt_radius=belt_radius)
+    np.testing.assert_allclose(force, ds * sidewall_force(g, distances, pressures), rtol=1e-15)
+    np.testing.assert_allclose(
+        stiffness, ds * sidewall_stiffness(g, distances, pressures), rtol=1e-15
+    )
+    for func in (node_force, node_stiffness, node_force_and_stiffness):
+        with pytest.raises(ValueError, match=r"n_nodes must be >= 1, got 0"):
+            func(g, distances, pressures, 0)
+
+
 def test_radial_stiffness_pinned_numbers():
     # The numbers the project states (README / scripts/sidewall_curves.py): k_r at 220 kPa,
     # L0 = 109.5 mm, ls = 122 mm, against Table 1's 1.929e6 N/m^2.

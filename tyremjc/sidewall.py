@@ -527,8 +527,10 @@ def node_force(
     Raises:
         ValueError: As :func:`string_force` and :meth:`SidewallGeometry.node_length`.
     """
-    ds = geometry.node_length(n_nodes, belt_radius=belt_radius)
-    return ds * sidewall_force(geometry, distance, pressure)
+    force, _ = node_force_and_stiffness(
+        geometry, distance, pressure, n_nodes, belt_radius=belt_radius
+    )
+    return force
 
 
 def node_stiffness(
@@ -554,8 +556,10 @@ def node_stiffness(
     Raises:
         ValueError: As :func:`string_force` and :meth:`SidewallGeometry.node_length`.
     """
-    ds = geometry.node_length(n_nodes, belt_radius=belt_radius)
-    return ds * sidewall_stiffness(geometry, distance, pressure)
+    _, stiffness = node_force_and_stiffness(
+        geometry, distance, pressure, n_nodes, belt_radius=belt_radius
+    )
+    return stiffness
 
 
 def node_force_and_stiffness(
