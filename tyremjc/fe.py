@@ -80,6 +80,18 @@ def _check_params(params: TyreParams) -> None:
         raise TypeError(f"params must be a TyreParams, got {type(params).__name__}.")
 
 
+def _check_inputs(
+    params: TyreParams, belt: Belt | str, m: int, mass: Mass | str = Mass.CONSISTENT
+) -> tuple[Belt, Mass, int]:
+    """Checks params, then parses belt, mass and m, in that order (it sets which error wins).
+
+    Returns:
+        (belt, mass, m), parsed.
+    """
+    _check_params(params)
+    return Belt.parse(belt), Mass.parse(mass), elements.validate_m(m)
+
+
 def _element_matrices(
     params: TyreParams, belt: Belt, m: int, mass: Mass
 ) -> tuple[np.ndarray, np.ndarray | None]:
@@ -125,9 +137,7 @@ def stiffness_matrix(
     Returns:
         K, shape (a m, a m) [N/m, N, N m]; symmetric, block-circulant.
     """
-    _check_params(params)
-    belt = Belt.parse(belt)
-    m = elements.validate_m(m)
+    belt, _, m = _check_inputs(params, belt, m)
     k_el = elements.polar_element_stiffness(params, belt, m)
     springs = elements.foundation_node_stiffness(params, belt, m)
     return _as_format(_scatter(k_el, m, belt.dofs_per_node, springs), sparse)
@@ -153,10 +163,7 @@ def mass_matrix(
     Returns:
         M, shape (a m, a m) [kg, kg m, kg m^2]; symmetric positive definite.
     """
-    _check_params(params)
-    belt = Belt.parse(belt)
-    mass = Mass.parse(mass)
-    m = elements.validate_m(m)
+    belt, mass, m = _check_inputs(params, belt, m, mass)
     a = belt.dofs_per_node
     if mass is Mass.LUMPED:
         diag = np.tile(elements.lumped_node_mass(params, belt, m), m)
@@ -201,10 +208,7 @@ def assemble_cartesian(
     Returns:
         (K, M), dense, shape (a m, a m), in polar node coordinates [SI].
     """
-    _check_params(params)
-    belt = Belt.parse(belt)
-    mass = Mass.parse(mass)
-    m = elements.validate_m(m)
+    belt, mass, m = _check_inputs(params, belt, m, mass)
     a = belt.dofs_per_node
     theta = 2.0 * np.pi * np.arange(m) / m
     xz = params.radius * np.stack([np.cos(theta), np.sin(theta)], axis=1)
@@ -288,10 +292,7 @@ def bloch_matrices(
     Returns:
         (K(n), M(n)), complex, shape (m/2 + 1, a, a) each [SI]; real for n = 0 and m/2.
     """
-    _check_params(params)
-    belt = Belt.parse(belt)
-    mass = Mass.parse(mass)
-    m = elements.validate_m(m)
+    belt, mass, m = _check_inputs(params, belt, m, mass)
     (d_k, b_k), (d_m, b_m) = _circulant_blocks(params, belt, m, mass)
     phase = np.exp(2j * np.pi * np.arange(m // 2 + 1) / m)[:, None, None]
     k_n = d_k + b_k * phase + b_k.T * phase.conj()
