@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import pathlib
 
 import pytest
 
@@ -19,26 +20,19 @@ def gl():
         pytest.skip(str(e))
 
 
+# 0.4 s of video at 20 fps, 96 x 64 pixels: 9 frames.
+_SMALL_VIDEO = ("--seconds", "0.4", "--width", "96", "--height-px", "64", "--fps", "20")
+
+
+def _render_argv(what: str, path: pathlib.Path, *options: str) -> list[str]:
+    """``tyremjc render WHAT -m 16 OPTIONS`` writing the small video to ``path``."""
+    return ["render", what, "-m", "16", *options, *_SMALL_VIDEO, "-o", str(path)]
+
+
 @pytest.mark.render
 def test_render_inflate_writes_a_decodable_video(gl, tmp_path, capsys):
     path = tmp_path / "inflate.gif"
-    argv = [
-        "render",
-        "inflate",
-        "-m",
-        "16",
-        "--seconds",
-        "0.4",
-        "--width",
-        "96",
-        "--height-px",
-        "64",
-        "--fps",
-        "20",
-        "-o",
-        str(path),
-    ]
-    assert cli.main(argv) == 0
+    assert cli.main(_render_argv("inflate", path)) == 0
     frames = video.read_video(path, size=(96, 64))
     assert len(frames) == 9  # 0.4 s at 20 fps, both ends of the simulated span
     assert frames.std() > 5  # not blank
@@ -48,25 +42,7 @@ def test_render_inflate_writes_a_decodable_video(gl, tmp_path, capsys):
 @pytest.mark.render
 def test_render_drop_writes_a_decodable_video(gl, tmp_path):
     path = tmp_path / "drop.mp4"
-    argv = [
-        "render",
-        "drop",
-        "-m",
-        "16",
-        "--duration",
-        "0.1",
-        "--seconds",
-        "0.4",
-        "--width",
-        "96",
-        "--height-px",
-        "64",
-        "--fps",
-        "20",
-        "-o",
-        str(path),
-    ]
-    assert cli.main(argv) == 0
+    assert cli.main(_render_argv("drop", path, "--duration", "0.1")) == 0
     assert len(video.read_video(path, size=(96, 64))) == 9
 
 
