@@ -15,11 +15,15 @@ import mujoco
 import numpy as np
 import pytest
 
+from tyremjc import elements
 from tyremjc import formulations as F
 from tyremjc import modeid
 from tyremjc import stepping
+from tyremjc.modal import constraint_inertia
+from tyremjc.modal import linearize_inverse
 from tyremjc.modal import modal_analysis
 from tyremjc.model import TyreModelConfig
+from tyremjc.model import belt_dof_indices
 from tyremjc.model import build_model
 from tyremjc.model import build_spec
 from tyremjc.params import TyreParams
@@ -31,6 +35,8 @@ FORMULATIONS = (
     "hingedamp=5e-05",
     "inextensible+rotary=16",
     "inextensible+relrot",
+    "sms",
+    "inextensible+sms",
 )
 
 # Documented radial accuracy (n <= 10) of each formulation against the exact lumped
@@ -44,6 +50,9 @@ _RADIAL_RTOL = {
     "hingedamp=5e-05": 1e-9,
     "inextensible+rotary=16": 7.0e-3,
     "inextensible+relrot": 5.0e-3,
+    # The automatic sms cap lowers the worst radial mode (n = 10) by SMS_ACCURACY = 1 %.
+    "sms": 1.0e-2 + 1e-6,
+    "inextensible+sms": 1.0e-2 + 1e-6,
 }
 # The issue's acceptance criterion.
 _ISSUE_RTOL = 2e-2
@@ -68,6 +77,8 @@ def params() -> TyreParams:
         ("relrot=200+inextensible", "inextensible+relrot=200"),
         ("rotary=16.0", "rotary=16"),
         ("hingedamp=5e-5+inextensible", "inextensible+hingedamp=5e-05"),
+        ("SMS", "sms"),
+        ("sms=1200+inextensible", "inextensible+sms=1200"),
     ],
 )
 def test_parse_canonical(text, canonical):
@@ -86,6 +97,10 @@ def test_parse_canonical(text, canonical):
         ("rotary=4+relrot", r"exclude each other"),
         ("hingedamp=-1", r"hinge_damping must be in \[0, inf\)"),
         ("inextensible=2", r"takes no value"),
+        ("sms=0", r"selective_cap must be in \(0, inf\) Hz"),
+        ("sms+relrot", r"'sms' and 'relrot' exclude each other"),
+        ("sms+jointdamp", r"'sms' excludes 'jointdamp' and 'hingedamp'"),
+        ("sms+hingedamp=1e-5", r"'sms' excludes 'jointdamp' and 'hingedamp'"),
     ],
 )
 def test_parse_errors(text, match):
@@ -150,6 +165,87 @@ def test_transition_method_sees_soft_constraints_as_stiff_springs(params):
     np.testing.assert_allclose(soft, rigid, rtol=2e-4)
 
 
+def test_transition_method_sees_the_sms_inertia(params):
+    # One mj_step through the constraint solver carries the rows' inertia: the transition
+    # modes equal the Bloch model with the added inertia, not the bare mass.
+    config = TyreModelConfig(m=32, formulation="sms")
+    model = build_model(params, config)
+    n, f = modal_analysis(model, params, config, method="transition").table.by_group("radial")
+    expected = F.spectrum(params, config).radial_omega[n] / (2 * np.pi)
+    np.testing.assert_allclose(f, expected, rtol=1e-9)
+    bare = F.spectrum(params, config.replace(formulation="exact")).radial_omega[n] / (2 * np.pi)
+    assert f[10] < 0.995 * bare[10]  # the 1 % of the automatic cap
+
+
+def test_inverse_method_refuses_constraints(params):
+    config = TyreModelConfig(m=16, formulation="sms")
+    with pytest.raises(ValueError, match="ignores the model's 48 equality constraints"):
+        modal_analysis(build_model(params, config), params, config, method="inverse")
+
+
+@pytest.mark.parametrize("rim", ["fixed", "free"])
+@pytest.mark.parametrize("formulation", ["sms", "inextensible+sms=1500"])
+def test_sms_rows_add_the_scaled_stiffness_as_inertia(params, rim, formulation):
+    # MuJoCo's J^T R^-1 J of the rows equals K_element / omega_c^2, assembled here
+    # independently from the element stiffness (the free rim has other invweight0).
+    m = 16
+    config = TyreModelConfig(m=m, rim=rim, formulation=formulation)
+    model = build_model(params, config)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    added = constraint_inertia(model, data)
+    sms = np.array([model.eq(i).name.startswith("sms_") for i in range(model.neq)])
+    assert sms.sum() == 2 * m if "inextensible" in formulation else 3 * m
+    k_el = elements.polar_element_stiffness(params, "beamstring", m, include_string=False)
+    if "inextensible" in formulation:
+        g = F._axial_coef(m, 3)
+        k_el = k_el - params.membrane_stiffness / elements.chord_length(params, m) * np.outer(g, g)
+    omega_c = 2 * np.pi * F.selective_cap(params, config)
+    expected = np.zeros((3 * m, 3 * m))
+    for i in range(m):
+        idx = np.r_[3 * i : 3 * i + 3, (3 * (i + 1)) % (3 * m) : (3 * (i + 1)) % (3 * m) + 3]
+        expected[np.ix_(idx, idx)] += k_el / omega_c**2
+    dofs = belt_dof_indices(model, m, 3)
+    # The inextensibility rows are held, not inertia: keep the sms rows only.
+    rows, weights, hard = F._equality_rows(model)
+    full = rows.T @ (weights[:, None] * rows)
+    np.testing.assert_allclose(full, added, rtol=1e-12, atol=1e-12 * np.abs(added).max())
+    np.testing.assert_array_equal(~hard, sms)
+    added = rows[sms].T @ (weights[sms, None] * rows[sms])
+    scale = np.abs(expected).max()
+    np.testing.assert_allclose(added[np.ix_(dofs, dofs)], expected, atol=1e-9 * scale)
+
+
+def test_sms_carries_beta_on_its_rows(params):
+    # The damping force of the rows plus the remaining tendons and joints, read off one
+    # constraint solve per unit velocity (the forward pass is linear in qvel), equals the
+    # exact model's beta K + sidewall damping (mjd_inverseFD); element tendons carry none.
+    base = {"m": 16, "damping": 2e-5, "sidewall_damping": 50.0, "gravity": 0.0}
+    expected = linearize_inverse(build_model(params, TyreModelConfig(**base))).damping
+    model = build_model(params, TyreModelConfig(**base, formulation="sms"))
+    element = [i for i in range(model.ntendon) if model.tendon(i).name.startswith("elem_")]
+    assert np.all(model.tendon_damping[element] == 0.0)
+    model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_WARMSTART)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    mass = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, mass)
+    mass += constraint_inertia(model, data)
+    damping = np.zeros((model.nv, model.nv))
+    for dof in range(model.nv):
+        data.qvel[:] = 0.0
+        data.qvel[dof] = 1.0
+        mujoco.mj_forward(model, data)
+        damping[:, dof] = -mass @ data.qacc
+    np.testing.assert_allclose(damping, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
+
+
+def test_sms_cap_out_of_range_is_refused(params):
+    config = TyreModelConfig(m=16, formulation="sms=1")
+    with pytest.raises(ValueError, match=r"sms cap 1 Hz does not fit m = 16.*impedance"):
+        build_model(params, config)
+
+
 # Modal accuracy ------------------------------------------------------------------------------
 
 
@@ -177,6 +273,18 @@ def test_fast_stable_step_grows_by_an_order_of_magnitude(params):
     fast = F.stable_timestep(params, TyreModelConfig(m=64, formulation="fast"))
     np.testing.assert_allclose(exact, 2.0 / 1.333e5, rtol=2e-3)  # 2 / omega_max, Table 1
     assert fast > 10 * exact
+
+
+@pytest.mark.parametrize("m", [64, 128, 256])
+def test_sms_stable_step_does_not_shrink_with_m(params, m):
+    # The rows cap every element mode at omega_c: the step is set by the cap, not by m.
+    config = TyreModelConfig(m=m, formulation="sms", damping=2e-6, sidewall_damping=2000.0)
+    omega_c = 2 * np.pi * F.selective_cap(params, config)
+    assert 1200.0 < omega_c / (2 * np.pi) < 1280.0  # documented: 1240 Hz
+    assert F.spectrum(params, config).omega_max < 1.02 * omega_c
+    h = F.stable_timestep(params, config)
+    assert 2.45e-4 < h < 2.65e-4
+    assert h > 0.2 * m * F.stable_timestep(params, config.replace(formulation="exact"))
 
 
 def test_hinge_damping_damps_radial_modes(params):
@@ -247,7 +355,7 @@ def test_fast_m64_stable_at_documented_timestep(params):
     assert _transition_radius(model) <= 1.0 + 1e-9
 
 
-@pytest.mark.parametrize("formulation", ["inextensible", "inextensible+relrot"])
+@pytest.mark.parametrize("formulation", ["inextensible", "inextensible+relrot", "sms"])
 @pytest.mark.parametrize("integrator", ["implicitfast", "discrete"])
 def test_drop_runs_at_documented_timestep(params, formulation, integrator):
     config = TyreModelConfig(

@@ -67,6 +67,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -87,6 +88,9 @@ __all__ = [
     "FormulationSpectrum",
     "PRESETS",
     "RELROT_GAP",
+    "SMS_ACCURACY",
+    "SMS_MAX_RATIO",
+    "SMS_MIN_RATIO",
     "STABILITY_SAFETY",
     "apply",
     "axial_tendon_name",
@@ -100,6 +104,8 @@ __all__ = [
     "radial_damping",
     "radial_errors",
     "relative_scale",
+    "selective_cap",
+    "sms_equality_name",
     "spectrum",
     "stable_timestep",
     "timestep",
@@ -121,8 +127,23 @@ DISCRETE_ACCURACY = 0.2
 RELROT_GAP = 4.5
 #: Highest radial modal number whose accuracy the formulations are held to [-].
 MODAL_N_MAX = 10
+#: Automatic ``sms`` cap: the radial modes n <= 10 fall by at most this share [-].
+SMS_ACCURACY = 0.01
+#: Inertia ratios x = a_t invweight0_t of an ``sms`` row that MuJoCo's impedance range
+#: [mjMINIMP, mjMAXIMP] = [1e-4, 0.9999] can express, d = x / (1 + x) [-].
+SMS_MIN_RATIO = mujoco.mjMINIMP / (1.0 - mujoco.mjMINIMP)
+SMS_MAX_RATIO = mujoco.mjMAXIMP / (1.0 - mujoco.mjMAXIMP)
 
-_TOKENS = ("inextensible", "rotary=S", "relrot", "relrot=S", "hingedamp=B", "jointdamp")
+_TOKENS = (
+    "inextensible",
+    "rotary=S",
+    "relrot",
+    "relrot=S",
+    "hingedamp=B",
+    "jointdamp",
+    "sms",
+    "sms=F",
+)
 _KINDS = ("radial", "tangential", "rotation")
 
 
@@ -141,6 +162,11 @@ def inextensible_equality_name(i: int) -> str:
     return f"inext_{i:03d}"
 
 
+def sms_equality_name(tendon: str) -> str:
+    """Inertia-only equality row of ``sms`` on a tendon, e.g. ``sms_elem_007_k1``."""
+    return f"sms_{tendon}"
+
+
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class Formulation:
     """The levers of a formulation (see the module docstring).
@@ -155,6 +181,10 @@ class Formulation:
         joint_damping: Stiffness-proportional damping beta (``TyreModelConfig.damping``)
             on the hinge joints (beta times each hinge's diagonal belt stiffness) instead
             of the tendons [-].
+        selective_mass: Selective mass scaling: inertia K_t / omega_c^2 on each stiff belt
+            tendon t, as an inertia-only equality constraint [-].
+        selective_cap: The cap f_c = omega_c / (2 pi) of ``selective_mass``, > 0; None
+            picks :func:`selective_cap` [Hz].
     """
 
     inextensible: bool = False
@@ -163,6 +193,8 @@ class Formulation:
     relative_scale: float | None = None
     hinge_damping: float = 0.0
     joint_damping: bool = False
+    selective_mass: bool = False
+    selective_cap: float | None = None
 
     def __post_init__(self) -> None:
         """Validates the levers."""
@@ -176,6 +208,25 @@ class Formulation:
             raise ValueError("relative_scale needs relative_rotation=True.")
         if not (math.isfinite(self.hinge_damping) and self.hinge_damping >= 0.0):
             raise ValueError(f"hinge_damping must be in [0, inf) s, got {self.hinge_damping!r}.")
+        if self.selective_cap is not None:
+            if not self.selective_mass:
+                raise ValueError("selective_cap needs selective_mass=True.")
+            if not (math.isfinite(self.selective_cap) and self.selective_cap > 0.0):
+                raise ValueError(
+                    f"selective_cap must be in (0, inf) Hz, got {self.selective_cap!r}."
+                )
+        if self.selective_mass and self.relative_rotation:
+            raise ValueError(
+                "'sms' and 'relrot' exclude each other: the added inertia is built on the "
+                "absolute hinge coordinates; choose one."
+            )
+        if self.selective_mass and (self.joint_damping or self.hinge_damping > 0.0):
+            raise ValueError(
+                "'sms' excludes 'jointdamp' and 'hingedamp': MuJoCo applies joint damping "
+                "implicitly with the mass matrix alone, and on the hinges h c is far above "
+                "their own inertia, which fights the added inertia (the drop's axle moved "
+                "by 47 mm); sms carries beta on its rows instead."
+            )
 
     @property
     def is_exact(self) -> bool:
@@ -202,6 +253,8 @@ class Formulation:
             parts.append(f"hingedamp={self.hinge_damping:g}")
         if self.joint_damping:
             parts.append("jointdamp")
+        if self.selective_mass:
+            parts.append("sms" + ("" if self.selective_cap is None else f"={self.selective_cap:g}"))
         return "+".join(parts) or "exact"
 
 
@@ -219,7 +272,8 @@ def parse_formulation(value: str | Formulation) -> Formulation:
 
     Args:
         value: ``exact``, a preset (``fast``) or ``+``-joined levers: ``inextensible``,
-            ``rotary=S``, ``relrot``, ``relrot=S``, ``hingedamp=B``.
+            ``rotary=S``, ``relrot``, ``relrot=S``, ``hingedamp=B``, ``jointdamp``,
+            ``sms``, ``sms=F``.
 
     Returns:
         The levers.
@@ -241,7 +295,7 @@ def parse_formulation(value: str | Formulation) -> Formulation:
         key, _, arg = token.strip().partition("=")
         known = {"inextensible": "inextensible", "rotary": "rotary_scale"}
         known |= {"relrot": "relative_rotation", "hingedamp": "hinge_damping"}
-        known |= {"jointdamp": "joint_damping"}
+        known |= {"jointdamp": "joint_damping", "sms": "selective_mass"}
         if key not in known:
             raise ValueError(
                 f"unknown formulation lever {token.strip()!r} in {value!r}; valid: 'exact', "
@@ -257,6 +311,10 @@ def parse_formulation(value: str | Formulation) -> Formulation:
             fields["relative_rotation"] = True
             if arg:
                 fields["relative_scale"] = _number(token, arg)
+        elif key == "sms":
+            fields["selective_mass"] = True
+            if arg:
+                fields["selective_cap"] = _number(token, arg)
         elif not arg:
             raise ValueError(f"formulation lever {key!r} needs a value, e.g. '{key}=16'.")
         else:
@@ -349,8 +407,49 @@ class FormulationSpectrum:
         return self.omega[:, 0]
 
 
-def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
-    """(K(n), M(n) diagonal, C(n) diagonal, G(n) or None), T(n) already applied."""
+def _assemble(k_el: np.ndarray, e: np.ndarray, a: int) -> np.ndarray:
+    """Per-wave-number node block of an element matrix repeated round the belt, (n, a, a)."""
+    b_k = k_el[:a, a:]
+    return k_el[:a, :a] + k_el[a:, a:] + b_k * e + b_k.T * np.conj(e)
+
+
+def _lumped_weight(coef: np.ndarray, mass: np.ndarray) -> float:
+    """c^T M^-1 c of an element tendon with the lumped node masses (fixed rim) [1/kg]."""
+    return float(np.sum(coef**2 / np.concatenate([mass, mass])))
+
+
+def _sms_rows(
+    params: TyreParams, config, f: Formulation, omega_c: float, mass: np.ndarray
+) -> list[tuple[Callable[[int], str], np.ndarray, float]]:
+    """The ``sms`` rows of an element: (tendon name of element i, coefficients, stiffness).
+
+    Every element eigen-tendon (with ``inextensible`` the bending ones) whose inertia ratio
+    x = (k / omega_c^2) c^T M^-1 c (lumped masses) is at least MuJoCo's smallest impedance
+    allows (:data:`SMS_MIN_RATIO`; below it the row would add nothing). The pretension
+    tendons get none: they carry a large share of the low radial modes' stiffness, so
+    inertia on them costs accuracy, and their own frequency grows only as m.
+    """
+
+    def named(j: int) -> Callable[[int], str]:
+        if f.inextensible:
+            return lambda i: bending_tendon_name(i, j)
+        return lambda i: names.element_tendon_name(i, j)
+
+    return [
+        (named(j), v, k)
+        for j, (v, k) in enumerate(_stiffness_pieces(params, config, f.inextensible))
+        if k * _lumped_weight(v, mass) / omega_c**2 >= SMS_MIN_RATIO
+    ]
+
+
+def _bloch_parts(
+    params: TyreParams, config, f: Formulation, scale: float, *, omega_c: float | None = None
+):
+    """(K(n), M(n), C diagonal, G(n) or None); the relrot change of coordinates applied.
+
+    M(n) is the lumped node mass plus, with ``sms``, the added inertia of its rows at the
+    cap omega_c (:func:`selective_cap` if None) [rad/s].
+    """
     from tyremjc.model import pretension_tendons
 
     belt, m = config.belt, config.m
@@ -363,14 +462,20 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
         k_el += k * np.outer(v, v)
         k_pos += max(k, 0.0) * np.outer(v, v)
     found = elements.foundation_node_stiffness(params, belt, m) if config.foundation else 0.0
-    d_k = k_el[:a, :a] + k_el[a:, a:] + np.diag(np.zeros(a) + found)
-    b_k = k_el[:a, a:]
     nn = np.arange(m // 2 + 1)
     e = np.exp(2j * np.pi * nn / m)[:, None, None]
-    k_n = d_k + b_k * e + b_k.T * np.conj(e)
+    k_n = _assemble(k_el, e, a) + np.diag(np.zeros(a) + found)
     mass = elements.lumped_node_mass(params, belt, m).astype(float)
     if a == 3:
         mass[2] *= scale
+    mass_n = np.broadcast_to(np.diag(mass).astype(complex), k_n.shape).copy()
+    if f.selective_mass:
+        if omega_c is None:
+            omega_c = 2.0 * np.pi * selective_cap(params, config)
+        m_el = np.zeros((2 * a, 2 * a))
+        for _, v, k in _sms_rows(params, config, f, omega_c, mass):
+            m_el += (k / omega_c**2) * np.outer(v, v)
+        mass_n += _assemble(m_el, e, a)
     damp = np.zeros(a)
     if a == 3:
         damp[2] = f.hinge_damping * hinge_stiffness(params, m)
@@ -393,7 +498,7 @@ def _bloch_parts(params: TyreParams, config, f: Formulation, scale: float):
         k_n = np.conj(np.swapaxes(t_n, 1, 2)) @ k_n @ t_n
         if g_n is not None:
             g_n = g_n @ t_n
-    return k_n, mass, damp, g_n
+    return k_n, mass_n, damp, g_n
 
 
 def _belt_bloch(k_el, nn, e, m, a, params, f) -> tuple[np.ndarray, np.ndarray]:
@@ -402,7 +507,7 @@ def _belt_bloch(k_el, nn, e, m, a, params, f) -> tuple[np.ndarray, np.ndarray]:
     Returns:
         (K_belt(n), shape (n, a, a); the node self-block of the assembled matrix, (a, a)).
     """
-    k_b = k_el[:a, :a] + k_el[a:, a:] + k_el[:a, a:] * e + k_el[:a, a:].T * np.conj(e)
+    k_b = _assemble(k_el, e, a)
     if f.relative_rotation:
         s = _stencil(params, m, a)
         phase = np.exp(2j * np.pi * nn[:, None] * np.array([-1, 0, 1])[None, :] / m)
@@ -416,7 +521,12 @@ def _belt_bloch(k_el, nn, e, m, a, params, f) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _tendon_damping(params: TyreParams, config, f: Formulation) -> tuple[np.ndarray, np.ndarray]:
-    """Tendon damping beta K_belt(n) and its node self-block (zeros without any)."""
+    """Belt damping beta K_belt(n), and the node self-block of its passive (tendon) part.
+
+    With ``sms`` the damping of the tendons with a row is carried by the row (explicit in
+    every integrator), so only the other tendons count towards the self-block that
+    implicit and implicitfast treat implicitly. Zeros without damping.
+    """
     from tyremjc.model import pretension_tendons
 
     a, m = config.belt.dofs_per_node, config.m
@@ -426,10 +536,24 @@ def _tendon_damping(params: TyreParams, config, f: Formulation) -> tuple[np.ndar
         params, config
     ):
         k_pos += max(k, 0.0) * np.outer(v, v)
+    k_passive = k_pos.copy()
+    if f.selective_mass:
+        omega_c = 2.0 * math.pi * selective_cap(params, config)
+        for _, v, k in _sms_rows(params, config, f, omega_c, _node_mass(params, config, f)):
+            k_passive -= k * np.outer(v, v)
     nn = np.arange(m // 2 + 1)
     e = np.exp(2j * np.pi * nn / m)[:, None, None]
-    k_b, block = _belt_bloch(k_pos, nn, e, m, a, params, f)
+    k_b = _belt_bloch(k_pos, nn, e, m, a, params, f)[0]
+    block = _belt_bloch(k_passive, nn, e, m, a, params, f)[1]
     return beta * k_b, beta * block
+
+
+def _node_mass(params: TyreParams, config, f: Formulation) -> np.ndarray:
+    """Lumped node mass with the hinge inertia scale of the formulation, (a,) [kg, kg m^2]."""
+    mass = elements.lumped_node_mass(params, config.belt, config.m).astype(float)
+    if config.belt.has_rotation:
+        mass[2] *= _inertia_scale(params, config, f)
+    return mass
 
 
 def _reduce(k_n, g_n):
@@ -443,13 +567,20 @@ def _reduce(k_n, g_n):
     return np.array(z)
 
 
-def spectrum(params: TyreParams, config, *, scale: float | None = None) -> FormulationSpectrum:
+def spectrum(
+    params: TyreParams,
+    config,
+    *,
+    scale: float | None = None,
+    omega_c: float | None = None,
+) -> FormulationSpectrum:
     """Frequencies of the configured formulation, per wave number, with hard constraints.
 
     Args:
         params: Tyre parameters.
         config: Model configuration (belt, m, foundation, pretension, formulation).
         scale: Override of the hinge inertia scale [-] (for :func:`relative_scale`).
+        omega_c: Override of the ``sms`` cap [rad/s] (for :func:`selective_cap`).
 
     Returns:
         The spectrum (undamped).
@@ -457,15 +588,20 @@ def spectrum(params: TyreParams, config, *, scale: float | None = None) -> Formu
     f = _config_formulation(config)
     if scale is None:
         scale = _inertia_scale(params, config, f)
-    k_n, mass, _, g_n = _bloch_parts(params, config, f, scale)
+    k_n, mass_n, _, g_n = _bloch_parts(params, config, f, scale, omega_c=omega_c)
+    omega = _omega(k_n, mass_n, g_n)
+    return FormulationSpectrum(n=np.arange(config.m // 2 + 1), omega=omega, rotary_scale=scale)
+
+
+def _omega(k_n: np.ndarray, mass_n: np.ndarray, g_n: np.ndarray | None) -> np.ndarray:
+    """Constrained undamped frequencies per wave number, ascending, (n, r) [rad/s]."""
     z = _reduce(k_n, g_n)
     zh = np.conj(np.swapaxes(z, 1, 2))
-    kr, mr = zh @ k_n @ z, zh @ (mass[:, None] * z)
+    kr, mr = zh @ k_n @ z, zh @ mass_n @ z
     inv = np.linalg.inv(np.linalg.cholesky(0.5 * (mr + np.conj(np.swapaxes(mr, 1, 2)))))
     reduced = inv @ kr @ np.conj(np.swapaxes(inv, 1, 2))
     w2 = np.linalg.eigvalsh(0.5 * (reduced + np.conj(np.swapaxes(reduced, 1, 2))))
-    omega = np.sqrt(np.clip(w2, 0.0, None))
-    return FormulationSpectrum(n=np.arange(config.m // 2 + 1), omega=omega, rotary_scale=scale)
+    return np.sqrt(np.clip(w2, 0.0, None))
 
 
 def relative_scale(params: TyreParams, config) -> float:
@@ -483,9 +619,9 @@ def relative_scale(params: TyreParams, config) -> float:
         raise ValueError("relrot acts on the hinge DOFs: it needs a beam belt.")
     # Radial band with psi frozen: a huge scale moves the rotation group to ~0 (below
     # everything), so the top of the spectrum is the radial band.
-    k_n, mass, _, g_n = _bloch_parts(params, config, _config_formulation(config), 1.0)
+    k_n, mass_n, _, _ = _bloch_parts(params, config, _config_formulation(config), 1.0)
     k_phi = np.max(k_n[:, 2, 2].real)
-    w_rot = math.sqrt(k_phi / mass[2])
+    w_rot = math.sqrt(k_phi / mass_n[0, 2, 2].real)
     band = spectrum(params, config, scale=1e12)
     w_rest = float(band.omega[:, -1].max())
     w10 = _omega_10(params, config)
@@ -499,6 +635,44 @@ def _inertia_scale(params: TyreParams, config, f: Formulation) -> float:
     if f.relative_rotation:
         return f.relative_scale if f.relative_scale is not None else relative_scale(params, config)
     return 1.0
+
+
+def selective_cap(params: TyreParams, config) -> float:
+    """The cap f_c of ``sms``: the configured one, else automatic [Hz].
+
+    Automatic: the lowest cap at which the added inertia lowers no radial mode n <= 10 by
+    more than :data:`SMS_ACCURACY` (the other levers of the formulation kept; Bloch,
+    bisection to 1e-6). The lowering is about (omega_el(n) / omega_c)^2 / 2, where
+    omega_el(n)^2 is the share of the mode's stiffness carried by the rows, so the cap does
+    not depend on m.
+
+    Raises:
+        ValueError: If the formulation has no ``sms``.
+    """
+    f = _config_formulation(config)
+    if not f.selective_mass:
+        raise ValueError(f"formulation {f.canonical()!r} has no 'sms' lever.")
+    if f.selective_cap is not None:
+        return f.selective_cap
+    scale = _inertia_scale(params, config, f)
+    top = min(MODAL_N_MAX, config.m // 2) + 1
+    k_n, mass_n, _, g_n = _bloch_parts(
+        params, config, dataclasses.replace(f, selective_mass=False), scale
+    )
+    plain = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
+
+    def drop(omega_c: float) -> float:
+        k_n, mass_n, _, g_n = _bloch_parts(params, config, f, scale, omega_c=omega_c)
+        mine = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
+        return float(np.max(1.0 - mine / plain))
+
+    lo = hi = float(plain[-1])
+    while drop(hi) > SMS_ACCURACY:
+        lo, hi = hi, 2.0 * hi
+    while hi / lo > 1.0 + 1e-6:
+        mid = math.sqrt(lo * hi)
+        lo, hi = (lo, mid) if drop(mid) <= SMS_ACCURACY else (mid, hi)
+    return hi / (2.0 * np.pi)
 
 
 def _omega_10(params: TyreParams, config) -> float:
@@ -528,13 +702,13 @@ def radial_damping(params: TyreParams, config, *, n_max: int = MODAL_N_MAX) -> n
         zeta for n = 0..min(n_max, m/2), shape (n_max + 1,) [-].
     """
     f = _config_formulation(config)
-    k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
+    k_n, mass_n, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
     top = min(n_max, config.m // 2) + 1
     out = []
-    for k, zz in zip(k_n[:top], z[:top], strict=True):
+    for k, mm, zz in zip(k_n[:top], mass_n[:top], z[:top], strict=True):
         zh = np.conj(zz.T)
-        kr, mr, cr = zh @ k @ zz, zh @ (mass[:, None] * zz), zh @ (damp[:, None] * zz)
+        kr, mr, cr = zh @ k @ zz, zh @ mm @ zz, zh @ (damp[:, None] * zz)
         r = kr.shape[0]
         minv = np.linalg.inv(mr)
         a = np.block([[np.zeros((r, r)), np.eye(r)], [-minv @ kr, -minv @ cr]])
@@ -545,13 +719,13 @@ def radial_damping(params: TyreParams, config, *, n_max: int = MODAL_N_MAX) -> n
     return np.array(out)
 
 
-def _spectral_radius(k_n, mass, c_implicit, c_total, z, h: float) -> float:
+def _spectral_radius(k_n, mass_n, c_implicit, c_total, z, h: float) -> float:
     """Largest |eigenvalue| of the semi-implicit Euler map with partly implicit damping.
 
     v+ = v + h (M + h C_imp)^-1 (-K q - C v), q+ = q + h v+, per wave number.
     """
     zh = np.conj(np.swapaxes(z, 1, 2))
-    kr, mr = zh @ k_n @ z, zh @ (mass[:, None] * z)
+    kr, mr = zh @ k_n @ z, zh @ mass_n @ z
     ci, ct = zh @ c_implicit @ z, zh @ c_total @ z
     r = kr.shape[1]
     eye = np.broadcast_to(np.eye(r), kr.shape)
@@ -579,7 +753,7 @@ def stable_timestep(params: TyreParams, config, *, rtol: float = 1e-3) -> float:
     from tyremjc.model import Integrator
 
     f = _config_formulation(config)
-    k_n, mass, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
+    k_n, mass_n, damp, g_n = _bloch_parts(params, config, f, _inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
     c_tendon, c_self = _tendon_damping(params, config, f)
     joint = np.diag(damp).astype(complex)
@@ -589,7 +763,7 @@ def stable_timestep(params: TyreParams, config, *, rtol: float = 1e-3) -> float:
         c_implicit = c_implicit + c_self
 
     def stable(h: float) -> bool:
-        return _spectral_radius(k_n, mass, c_implicit, c_total, z, h) <= 1.0 + 1e-9
+        return _spectral_radius(k_n, mass_n, c_implicit, c_total, z, h) <= 1.0 + 1e-9
 
     w = spectrum(params, config).omega_max
     zeta = 0.5 * (0.0 if f.joint_damping else config.damping) * w
@@ -677,6 +851,56 @@ def apply(spec: mujoco.MjSpec, params: TyreParams, config) -> None:
         if f.hinge_damping > 0.0:
             joint = spec.joint(names.node_joint_name(i, "rotation"))
             joint.damping[0] = joint.damping[0] + f.hinge_damping * hinge_stiffness(params, m)
+    if f.selective_mass:
+        _add_selective_mass(spec, params, config, f)
+
+
+def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Formulation) -> None:
+    """Adds the equality rows of ``sms``: inertia, and the tendons' beta damping.
+
+    MuJoCo's constraint solver adds ``J^T R^-1 J`` to the mass matrix for an equality row
+    with zero reference stiffness (``solref = (0, -B)``, the direct form): its acceleration
+    residual is penalised with weight ``1 / R``, ``R = (1 - d) / d * invweight0``. A row on
+    tendon t with ``d = x / (1 + x)``, ``x = (k_t / omega_c^2) invweight0_t``, adds
+    exactly the inertia ``a_t c_t c_t^T``, ``a_t = k_t / omega_c^2``: in all,
+    ``K_rows / omega_c^2``. The reference damping B / d of the row's acceleration is a
+    force (B / d) a_t on its velocity; B = beta omega_c^2 d moves the tendon's damping
+    beta k_t onto the row. Implicit and implicitfast would otherwise treat the tendon
+    damping implicitly with the mass matrix alone, whose hinge inertia is far below
+    h beta k: with the added inertia ignored there, the drop's axle moved by 2 mm
+    (m = 128) against 0.35 mm under Euler.
+
+    Raises:
+        ValueError: If a row needs an impedance beyond MuJoCo's ``mjMAXIMP``.
+    """
+    omega_c = 2.0 * math.pi * selective_cap(params, config)
+    rows = _sms_rows(params, config, f, omega_c, _node_mass(params, config, f))
+    beta = config.damping
+    model = spec.compile()  # for MuJoCo's own invweight0 of each tendon
+    for i in range(config.m):
+        for name_of, _, k in rows:
+            tendon = name_of(i)
+            x = k / omega_c**2 * float(model.tendon_invweight0[model.tendon(tendon).id])
+            if not SMS_MIN_RATIO <= x <= SMS_MAX_RATIO:
+                raise ValueError(
+                    f"sms cap {omega_c / (2 * math.pi):.4g} Hz does not fit m = {config.m}: "
+                    f"tendon {tendon!r} needs the constraint impedance {x / (1 + x):.6g}, "
+                    f"outside MuJoCo's [{mujoco.mjMINIMP}, {mujoco.mjMAXIMP}]. Choose a cap "
+                    f"('sms=F', F in Hz) closer to the belt's own frequencies, or another m."
+                )
+            d = x / (1.0 + x)
+            eq = spec.add_equality(
+                name=sms_equality_name(tendon),
+                type=mujoco.mjtEq.mjEQ_TENDON,
+                objtype=mujoco.mjtObj.mjOBJ_TENDON,
+                name1=tendon,
+            )
+            eq.data[:] = 0.0
+            # Direct reference (solref <= 0): no stiffness; damping b = B / d on the row's
+            # acceleration, i.e. the force (B / d) a_t v_t = beta k_t v_t.
+            eq.solref = [0.0, -beta * omega_c**2 * d]
+            eq.solimp = [d, d, 0.001, 0.5, 2.0]
+            spec.tendon(tendon).damping[0] = 0.0
 
 
 def _move_damping_to_joints(spec: mujoco.MjSpec, beta: float, m: int) -> None:
@@ -802,17 +1026,48 @@ def model_modes(
     lin = linearize_inverse(model, eps=eps)
     k, mass = lin.stiffness[np.ix_(dofs, dofs)], lin.mass[np.ix_(dofs, dofs)]
     basis = np.eye(a * m)
+    n_hard = 0
     if model.neq:
-        data = mujoco.MjData(model)
-        mujoco.mj_forward(model, data)
-        jac = np.zeros((model.ntendon, model.nv))
-        mujoco.mju_sparse2dense(
-            jac, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind
-        )
-        rows = jac[model.eq_obj1id[model.eq_type == int(mujoco.mjtEq.mjEQ_TENDON)]][:, dofs]
-        basis = scipy.linalg.null_space(rows)
+        rows, weights, hard = _equality_rows(model)
+        rows = rows[:, dofs]
+        # Inertia-only rows (sms) add J^T R^-1 J to the mass; the others are held.
+        mass = mass + rows[~hard].T @ (weights[~hard, None] * rows[~hard])
+        n_hard = int(hard.sum())
+        if n_hard:
+            basis = scipy.linalg.null_space(rows[hard])
     w2, y = scipy.linalg.eigh(basis.T @ k @ basis, basis.T @ mass @ basis)
     omega = np.sqrt(np.clip(w2, 0.0, None))
     shapes = (joint_to_polar(params, config) @ basis @ y).T
     table = modeid.identify_modes(omega / (2 * np.pi), shapes, m=m, dofs_per_node=a, params=params)
-    return FormulationModes(omega=omega, table=table, n_constraints=int(model.neq))
+    return FormulationModes(omega=omega, table=table, n_constraints=n_hard)
+
+
+def _equality_rows(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The tendon equality rows at qpos0 as MuJoCo's solver sees them.
+
+    Returns:
+        (Jacobian rows, shape (neq, nv); 1 / R of each row [kg or kg m^2]; True where the
+        row is a constraint, False where it is an inertia-only ``sms`` row).
+
+    Raises:
+        ValueError: For an equality that is not on a tendon.
+    """
+    if np.any(model.eq_type != int(mujoco.mjtEq.mjEQ_TENDON)):
+        raise ValueError("model_modes handles tendon equality constraints only.")
+    data = mujoco.MjData(model)
+    saved = model.opt.disableflags
+    model.opt.disableflags = saved | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    try:
+        mujoco.mj_forward(model, data)
+    finally:
+        model.opt.disableflags = saved
+    jac = np.zeros((model.ntendon, model.nv))
+    mujoco.mju_sparse2dense(
+        jac, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind
+    )
+    rows = jac[model.eq_obj1id]
+    weights = np.zeros(model.neq)
+    is_eq = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    weights[data.efc_id[is_eq]] = 1.0 / data.efc_R[is_eq]
+    hard = np.array([not model.eq(i).name.startswith("sms_") for i in range(model.neq)])
+    return rows, weights, hard

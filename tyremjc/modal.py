@@ -58,6 +58,7 @@ __all__ = [
     "Linearization",
     "ModalMethod",
     "ModalResult",
+    "constraint_inertia",
     "linearize_inverse",
     "linearize_transition",
     "modal_analysis",
@@ -96,7 +97,9 @@ class Linearization:
             coloured differences), or None (inverse method).
         stiffness: K = df/dq, shape (nv, nv) [N/m, ...], or None (transition method).
         damping: C = df/dv, shape (nv, nv) [N s/m, ...], or None.
-        mass: Mass matrix from mj_fullM, shape (nv, nv) [kg, ...].
+        mass: Mass matrix, shape (nv, nv) [kg, ...]: mj_fullM, and for the transition
+            method plus the inertia the constraint solver adds with the equality rows
+            (:func:`constraint_inertia`), which the step sees.
     """
 
     qpos: np.ndarray
@@ -178,6 +181,36 @@ def _full_mass(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return mass
 
 
+def constraint_inertia(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+    """Inertia J^T R^-1 J that MuJoCo's solver adds with the equality rows, (nv, nv).
+
+    The solver minimises 1/2 |a - a0|_M^2 + 1/2 |J a - aref|_R^-1^2 over the equality rows
+    (always active), so one step accelerates the system with the mass M + J^T R^-1 J; the
+    reference acceleration aref = -b J v - k d r carries the row's stiffness and damping.
+    Soft constraints and the inertia rows of the ``sms`` formulation
+    (:mod:`tyremjc.formulations`) are such rows. Zeros without equality constraints.
+
+    Args:
+        model: The model.
+        data: Its data after ``mj_forward`` at the linearisation point.
+
+    Returns:
+        The added inertia [kg, kg m, kg m^2].
+    """
+    rows = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    if not np.any(rows):
+        return np.zeros((model.nv, model.nv))
+    jac = np.zeros((data.nefc, model.nv))
+    if mujoco.mj_isSparse(model):
+        mujoco.mju_sparse2dense(
+            jac, data.efc_J, data.efc_J_rownnz, data.efc_J_rowadr, data.efc_J_colind
+        )
+    else:
+        jac[:] = data.efc_J.reshape(data.nefc, model.nv)
+    j = jac[rows]
+    return j.T @ (j / data.efc_R[rows, None])
+
+
 def linearize_transition(
     model: mujoco.MjModel,
     qpos: np.ndarray | None = None,
@@ -216,7 +249,7 @@ def linearize_transition(
             nx = 2 * model.nv + model.na
             a = np.zeros((nx, nx))
             mujoco.mjd_transitionFD(model, data, eps, centered, a, None, None, None)
-        mass = _full_mass(model, data)
+        mass = _full_mass(model, data) + constraint_inertia(model, data)
     return Linearization(
         qpos=data.qpos.copy(),
         timestep=float(model.opt.timestep),
@@ -463,6 +496,13 @@ def modal_analysis(
     else:
         if solver == "eig":
             raise ValueError("solver='eig' (the full transition matrix) needs method='transition'.")
+        if model.neq:
+            raise ValueError(
+                f"method='inverse' (mjd_inverseFD) ignores the model's {model.neq} equality "
+                "constraints (a formulation of tyremjc.formulations): use "
+                "method='transition', which steps through the constraint solver, or "
+                "tyremjc.formulations.model_modes."
+            )
         lin = linearize_inverse(model, qpos, eps=eps)
         stiffness, damping = lin.stiffness, lin.damping
     modes = None
@@ -493,7 +533,8 @@ def modal_analysis(
         m=config.m,
         dofs_per_node=a,
         params=params,
-        # Sparse: the fixed-rim mass is diagonal, and identify_modes applies it per cluster.
+        # Sparse: the fixed-rim mass is diagonal (banded with constraint inertia), and
+        # identify_modes applies it per cluster.
         mass=scipy.sparse.csr_array(lin.mass[np.ix_(dofs, dofs)]),
         cluster_rtol=cluster_rtol,
     )
