@@ -110,3 +110,61 @@ def test_bad_arguments(kwargs, pattern):
     model = _model()
     with pytest.raises(ValueError, match=pattern):
         stepping.run(model, mujoco.MjData(model), **kwargs)
+
+
+def _pushed_run(n_steps: int, **kwargs) -> stepping.RunResult:
+    """A belt node pushed outward from rest, recorded every 7 steps."""
+    model = _model()
+    data = mujoco.MjData(model)
+    dof = belt_dof_indices(model, 16, 3)[0]
+
+    def force(m, d):
+        d.qfrc_applied[dof] = 100.0
+
+    duration = n_steps * model.opt.timestep
+    return stepping.run(model, data, duration, force=force, record_every=7, **kwargs)
+
+
+@pytest.mark.parametrize("n_steps", [98, 100])
+def test_lagged_records_match_records_after_mj_forward(n_steps):
+    # Reference: the derived quantities recomputed with mj_forward at each recorded time.
+    # Lagged: what mj_step left behind, recorded under the time before the step. Same
+    # times (98 steps end on a record, which lagged completes with one mj_forward), same
+    # values to round-off; without the lag they are one step stale.
+    def forward(m, d):
+        mujoco.mj_forward(m, d)
+        return {"xpos": d.xpos, "cvel": d.cvel, "qfrc_passive": d.qfrc_passive}
+
+    def leftovers(m, d):
+        return {"xpos": d.xpos, "cvel": d.cvel, "qfrc_passive": d.qfrc_passive}
+
+    reference = _pushed_run(n_steps, record=forward)
+    lagged = _pushed_run(n_steps, record=leftovers, lagged=True)
+    stale = _pushed_run(n_steps, record=leftovers)
+    assert len(reference.time) == 1 + n_steps // 7
+    np.testing.assert_array_equal(lagged.time, reference.time)
+    assert lagged.records.keys() == reference.records.keys()
+    for key, expected in reference.records.items():
+        np.testing.assert_allclose(lagged.records[key], expected, rtol=1e-12, atol=1e-15)
+        assert not np.allclose(stale.records[key][1:], expected[1:], rtol=1e-6, atol=0.0), key
+
+
+def test_lagged_recording_rejects_rk4():
+    model = _model()
+    model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    with pytest.raises(ValueError, match=r"lagged recording needs a one-stage integrator"):
+        stepping.run(model, mujoco.MjData(model), 1e-3, record=lambda m, d: {}, lagged=True)
+
+
+def test_warning_counts_are_the_counters():
+    model = _model()
+    data = mujoco.MjData(model)
+    before = stepping.warning_counts(data)
+    bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
+    data.warning[bad].number = 3
+    counts = stepping.warning_counts(data)
+    assert counts.shape == (len(data.warning),)
+    np.testing.assert_array_equal(counts, [w.number for w in data.warning])
+    assert counts[bad] == 3 and counts.sum() == 3
+    with pytest.raises(SimulationDivergedError, match=r"MuJoCo warnings: mjWARN_BADQACC"):
+        stepping.check_state(model, data, before)

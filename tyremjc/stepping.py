@@ -4,6 +4,14 @@ One loop, with the checks every simulation needs: divergence detection the dm_co
 (MuJoCo warnings counted before and after, non-finite state), an optional per-step force
 callback (the follower pressure load, the non-linear sidewall), recording every k steps, a
 stop condition, and a progress bar for long runs.
+
+Recording without an extra ``mj_forward``. ``mj_step`` computes the forward dynamics of the
+current state and then integrates: afterwards only ``qpos``, ``qvel``, ``act`` and ``time``
+have advanced, while everything derived (``xpos``, ``xquat``, ``cvel``, the contacts,
+``efc_force``, ``energy``, ``qacc``) still belongs to the state before the step. A recorder
+that needs derived quantities at the recorded time either calls ``mj_forward`` first (about
+the cost of a second step) or, with ``run(..., lagged=True)``, reads what the step left
+behind and records it under the time before the step.
 """
 
 from __future__ import annotations
@@ -27,7 +35,9 @@ _ADVICE = (
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:
     """MuJoCo warning counters, shape (mjNWARNING,)."""
-    return np.array([w.number for w in data.warning])
+    # The vectorised field: iterating over data.warning builds a wrapper per counter and
+    # cost about 70 us, a third of a step of a small model.
+    return np.array(data.warning.number, dtype=int)
 
 
 def check_state(
@@ -87,6 +97,7 @@ def run(
     check_every: int = 200,
     progress: bool | str = False,
     what: str = "simulation",
+    lagged: bool = False,
 ) -> RunResult:
     """Steps the simulation for ``duration`` seconds of simulated time.
 
@@ -96,24 +107,45 @@ def run(
         duration: Simulated time to run [s], > 0.
         force: Called before every step; sets ``data.qfrc_applied`` (or xfrc_applied).
         record: Called every ``record_every`` steps after stepping (and once at the start);
-            returns named values to record.
+            returns named values to record. See ``lagged`` for which state it reads.
         record_every: Recording interval [steps], >= 1.
         stop: Called every ``check_every`` steps; True ends the run early.
         check_every: Interval of divergence and stop checks [steps], >= 1.
         progress: Show a progress bar (tqdm, on stderr); a string is its label.
         what: Name of the simulation, for error messages.
+        lagged: Whether ``record`` reads the quantities ``mj_step`` leaves behind (see the
+            module docstring), which belong to the state before the step, instead of the
+            state it was called in. False (the default): ``record`` is called before the
+            first step and after every ``record_every``-th step, its values recorded under
+            ``data.time``; it calls ``mj_forward`` itself if it needs derived quantities of
+            that time. True: ``record`` reads ``xpos``, contacts, ``energy``, ``cvel`` (a
+            velocity via ``mj_objectVelocity``), never ``qpos``, ``qvel`` or ``time``
+            (advanced), and calls no ``mj_forward``. It is not called before the loop (the
+            first step leaves the initial state behind) but after steps 1,
+            1 + record_every, 1 + 2 record_every, ..., each time recorded under the time
+            before that step: the recorded times t0, t0 + record_every h, ... are those of
+            False. If the run ends after a multiple of ``record_every`` steps, that final
+            state (no step follows to leave it behind) is completed with one
+            ``mj_forward`` (the applied forces of the last step) and recorded too, so both
+            modes record the same times. Not with the RK4 integrator, whose step leaves
+            its last stage behind.
 
     Returns:
         The recorded time series.
 
     Raises:
         SimulationDivergedError: If the state becomes non-finite or MuJoCo warns.
-        ValueError: For a non-positive duration or interval.
+        ValueError: For a non-positive duration or interval, or ``lagged`` with RK4.
     """
     if not (np.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be in (0, inf), got {duration!r}.")
     if record_every < 1 or check_every < 1:
         raise ValueError("record_every and check_every must be >= 1.")
+    if lagged and model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+        raise ValueError(
+            "lagged recording needs a one-stage integrator (Euler, implicit, implicitfast); "
+            "RK4's step leaves the derived quantities of its last stage behind."
+        )
     n_steps = int(np.ceil(duration / model.opt.timestep - 1e-9))
     # MuJoCo resets the state (and the clock) on a bad acceleration; keep the diverged state
     # so that the error names its true time. Restored on return.
@@ -123,10 +155,14 @@ def run(
     times: list[float] = []
     rows: dict[str, list] = {}
 
-    def _record() -> None:
-        times.append(float(data.time))
+    def _record(t: float) -> None:
+        times.append(t)
         for key, value in record(model, data).items():
-            rows.setdefault(key, []).append(np.array(value, dtype=float, copy=True))
+            # Python scalars are immutable: no array per value (cheaper when every step
+            # records); arrays (views of data) are copied.
+            rows.setdefault(key, []).append(
+                float(value) if isinstance(value, int | float) else np.array(value, dtype=float)
+            )
 
     bar = None
     if progress:
@@ -140,18 +176,23 @@ def run(
             mininterval=0.5,
             leave=False,
         )
-    if record is not None:
-        _record()
+    if record is not None and not lagged:
+        _record(float(data.time))
     stopped = False
     step = 0
     try:
         while step < n_steps:
             if force is not None:
                 force(model, data)
+            t_before = data.time
             mujoco.mj_step(model, data)
             step += 1
-            if record is not None and step % record_every == 0:
-                _record()
+            if record is not None:
+                if lagged:
+                    if (step - 1) % record_every == 0:
+                        _record(float(t_before))
+                elif step % record_every == 0:
+                    _record(float(data.time))
             if step % check_every == 0 or step == n_steps:
                 check_state(model, data, before, what=what)
                 if bar is not None:
@@ -159,6 +200,9 @@ def run(
                 if stop is not None and stop(model, data):
                     stopped = True
                     break
+        if lagged and record is not None and step % record_every == 0:
+            mujoco.mj_forward(model, data)  # no step follows to leave this state behind
+            _record(float(data.time))
         check_state(model, data, before, what=what)
     finally:
         model.opt.disableflags = saved_flags
@@ -166,7 +210,7 @@ def run(
             bar.close()
     return RunResult(
         time=np.array(times),
-        records={k: np.array(v) for k, v in rows.items()},
+        records={k: np.array(v, dtype=float) for k, v in rows.items()},
         steps=step,
         stopped=stopped,
     )
