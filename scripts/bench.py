@@ -269,6 +269,11 @@ def _run_sim(args: argparse.Namespace) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["sim"]:
+        # Everything after "sim" belongs to scripts/bench_sim.py ("--" optional), which
+        # argparse's REMAINDER would refuse when it starts with an option.
+        return _run_sim(argparse.Namespace(rest=argv[1:]))
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )

@@ -102,9 +102,12 @@ CASES = {
         Case("fast", "euler"),
         Case("fast", "implicit"),
         Case("fast", "discrete"),
+        Case("sms", "implicitfast"),
+        Case("sms", "euler"),
+        Case("inextensible+sms", "implicitfast"),
     )
 }
-QUICK_CASES = ("exact/implicitfast", "inextensible/implicitfast", "fast/implicitfast")
+QUICK_CASES = ("exact/implicitfast", "fast/implicitfast", "sms/implicitfast")
 
 
 def machine_info() -> dict[str, str | int]:

@@ -51,6 +51,27 @@ formulation (``TyreModelConfig.formulation``) is a ``+``-joined list of levers, 
     modes lose theirs (the sidewall damping remains). Putting beta K_jj on the slides too
     would not be modal: it doubles the damping of the low radial modes at m = 128.
 
+``sms`` or ``sms=F``
+    Selective mass scaling (known from explicit finite elements): every element tendon t
+    (stiffness k_t, coefficients c_t) gets the inertia (k_t / omega_c^2) c_t c_t^T, in
+    all M + K_el / omega_c^2. A mode of element stiffness share omega_el^2 then has
+    omega^2 = omega_el^2 / (1 + omega_el^2 / omega_c^2) + the rest: the low modes barely
+    move while every element mode, membrane, rotation and radial zig-zag alike, is capped
+    at omega_c, so the stable step no longer shrinks with m. The stiffness is exactly
+    the exact model's. The cap f_c = omega_c / 2 pi [Hz] is F, or automatic
+    (:func:`selective_cap`): the lowest that lowers the radial modes n <= 10 by at most
+    :data:`SMS_ACCURACY` = 1 %, about 1240 Hz with Table 1 at any m, which gives a
+    stable step of 2.5e-4 s. MuJoCo's mass matrix only holds couplings along the
+    kinematic tree, so the inertia comes from one equality row per tendon with
+    ``solref = (0, -B)`` (no reference stiffness): the constraint solver adds
+    J^T R^-1 J to the mass, and the impedance is set from MuJoCo's own ``invweight0`` so
+    that R^-1 is exactly k_t / omega_c^2 (:func:`_add_selective_mass`). The tendons' beta
+    damping moves onto the rows (B), since implicit and implicitfast would otherwise
+    treat it implicitly with the bare mass matrix. Costs: one constraint row per element
+    tendon (3 m, about 40 % of the step at m = 128), and the pretension string keeps no
+    row (it carries much of the low modes' stiffness, and its own frequency grows only
+    as m). Excludes ``relrot``, ``jointdamp`` and ``hingedamp``.
+
 ``fast`` is ``inextensible+relrot+jointdamp``. The ``discrete`` integrator (implicit in
 stiffness) is chosen with ``TyreModelConfig.integrator`` and changes only the automatic
 timestep here (:func:`timestep`).
