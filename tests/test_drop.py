@@ -80,6 +80,112 @@ def _belt_mass(params, m):
     return m * elements.lumped_node_mass(params, "beamstring", m)[0]
 
 
+def _forward_series(params, options):
+    """The drop's time series the old way, independently: mj_forward at every record.
+
+    The same loop as the drop (release, steps, records every record_interval rounded to
+    steps), each record taken after an mj_forward of the current state: rim height and the
+    vertical DOF's qvel, tread-floor forces from mj_contactForce, energies from
+    data.energy with the gravity term from the body masses and heights.
+    """
+    model = drop.drop_model(params, options)
+    data = mujoco.MjData(model)
+    rim = model.body(names.RIM).id
+    data.xfrc_applied[rim, 2] = -options.axle_load
+    dt = model.opt.timestep
+    record_every = max(1, round(options.record_interval / dt))
+    n_steps = int(np.ceil(options.duration / dt - 1e-9))
+    v_dof = drop._rim_vertical_dof(model, options.mount)
+    floor = model.geom(names.FLOOR).id
+    treads = {model.geom(names.tread_geom_name(i)).id for i in range(options.m)}
+    f6 = np.zeros(6)
+    rows = []
+    for step in range(n_steps + 1):
+        if step % record_every == 0:
+            mujoco.mj_forward(model, data)
+            force, count, penetration = 0.0, 0, 0.0
+            for j in range(data.ncon):
+                geoms = set(data.contact[j].geom.tolist())
+                if floor in geoms and geoms & treads:
+                    mujoco.mj_contactForce(model, data, j, f6)
+                    force += f6[0]
+                    count += 1
+                    penetration = max(penetration, -data.contact[j].dist)
+            z = data.xpos[rim, 2]
+            gravity = options.gravity * float(model.body_mass[1:] @ data.xipos[1:, 2])
+            rows.append(
+                (
+                    data.time,
+                    z,
+                    data.qvel[v_dof],
+                    force,
+                    count,
+                    penetration,
+                    data.energy[1],
+                    data.energy[0] - gravity,
+                    gravity + options.axle_load * z,
+                )
+            )
+        if step < n_steps:
+            mujoco.mj_step(model, data)
+    return record_every * dt, dict(zip(drop._SERIES, np.array(rows).T, strict=True))
+
+
+@pytest.mark.parametrize(
+    ("mount", "formulation"),
+    [("free", "exact"), ("rig", "exact"), ("free", "fast"), ("rig", "fast")],
+)
+def test_series_match_mj_forward_at_every_record(params, mount, formulation):
+    # The drop records what mj_step leaves behind (the state before the step) under the
+    # time before the step, with no mj_forward; this must be the series of an mj_forward
+    # at each recorded time. 30 ms: the fall and the first 10 ms of the impact.
+    options = DropOptions(m=_M, duration=0.03, mount=mount, formulation=formulation)
+    result = drop.drop_test(params, options)
+    interval, expected = _forward_series(params, options)
+    assert not result.settled
+    assert result.time[0] == 0.0 and result.rim_velocity[0] == 0.0  # the release state
+    np.testing.assert_allclose(np.diff(result.time), interval, rtol=1e-9)
+    assert result.n_contacts.max() > 0 and result.ground_force.max() > result.static_load
+    series = result.series()
+    assert series.keys() == expected.keys()
+    np.testing.assert_array_equal(series["time"], expected["time"])
+    for name, values in expected.items():
+        scale = np.abs(values).max()
+        np.testing.assert_allclose(series[name], values, rtol=1e-12, atol=1e-12 * scale)
+
+
+@pytest.mark.parametrize("cone", ["mjCONE_ELLIPTIC", "mjCONE_PYRAMIDAL"])
+def test_contact_state_matches_mj_contact_force(params, cone):
+    # Independent: per-node sums of mj_contactForce's normal component over the tread-floor
+    # contacts, with the rim pushed 2 mm into the floor and a sideways slip (friction on).
+    model = drop.drop_model(params, DropOptions(m=_M, height=0.0))
+    model.opt.cone = getattr(mujoco.mjtCone, cone)
+    data = mujoco.MjData(model)
+    free = model.jnt_qposadr[model.joint(names.RIM_FREE_JOINT).id]
+    data.qpos[free + 2] -= 2e-3
+    data.qvel[model.jnt_dofadr[model.joint(names.RIM_FREE_JOINT).id]] = 0.5
+    mujoco.mj_forward(model, data)
+    floor = model.geom(names.FLOOR).id
+    node_of = {model.geom(names.tread_geom_name(i)).id: i for i in range(_M)}
+    expected = np.zeros(_M)
+    f6 = np.zeros(6)
+    xs, depth = [], 0.0
+    for j in range(data.ncon):
+        g0, g1 = data.contact[j].geom
+        tread = g1 if g0 == floor else g0
+        mujoco.mj_contactForce(model, data, j, f6)
+        expected[node_of[int(tread)]] += f6[0]
+        depth = max(depth, -data.contact[j].dist)
+        if f6[0] > 0:
+            xs.append(data.contact[j].pos[0])
+    state = drop.contact_state(model, data, _M)
+    assert data.ncon >= 2 and state.n_contacts == data.ncon
+    np.testing.assert_array_equal(state.node_force, expected)
+    assert state.total_force == expected.sum() > 0
+    assert state.penetration == depth > 1e-3
+    assert state.point_extent == np.ptp(xs)
+
+
 def test_tread_never_penetrates_too_deep(result):
     assert result.penetration.max() < _MAX_PENETRATION_M
     assert result.summary()["max_penetration_m"] == result.penetration.max()

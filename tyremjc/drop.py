@@ -299,31 +299,57 @@ class _ContactLookup:
         self.node_of_geom = np.full(model.ngeom, -1)
         for i in range(m):
             self.node_of_geom[model.geom(names.tread_geom_name(i)).id] = i
+        self._node_of_geom = self.node_of_geom.tolist()
+        # Elliptic cone: the normal force is a contact's first constraint row.
+        self._elliptic = model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
         self._f6 = np.zeros(6)
 
     def state(self, model: mujoco.MjModel, data: mujoco.MjData) -> ContactState:
+        """The tread-floor contacts in ``data`` (of the state its contacts belong to)."""
         node_force = np.zeros(self.m)
         count = 0
         penetration = 0.0
         x_min, x_max = math.inf, -math.inf
-        for j in range(data.ncon):
-            con = data.contact[j]
-            g0, g1 = int(con.geom[0]), int(con.geom[1])
-            if g0 == self.floor:
-                node = self.node_of_geom[g1]
-            elif g1 == self.floor:
-                node = self.node_of_geom[g0]
-            else:
-                continue
-            if node < 0:
-                continue
-            mujoco.mj_contactForce(model, data, j, self._f6)
-            node_force[node] += self._f6[0]
-            count += 1
-            penetration = max(penetration, -float(con.dist))
-            if self._f6[0] > 0:
-                x_min = min(x_min, float(con.pos[0]))
-                x_max = max(x_max, float(con.pos[0]))
+        if data.ncon:
+            # A plain loop over the contact fields as lists: a handful of contacts, where
+            # numpy's per-call overhead and the per-contact struct wrappers of
+            # data.contact[j] each cost more than the loop.
+            contact = data.contact
+            efc_force = data.efc_force
+            floor, node_of_geom = self.floor, self._node_of_geom
+            for j, ((g0, g1), address, dim, dist) in enumerate(
+                zip(
+                    contact.geom.tolist(),
+                    contact.efc_address.tolist(),
+                    contact.dim.tolist(),
+                    contact.dist.tolist(),
+                    strict=True,
+                )
+            ):
+                if g0 == floor:
+                    node = node_of_geom[g1]
+                elif g1 == floor:
+                    node = node_of_geom[g0]
+                else:
+                    continue
+                if node < 0:
+                    continue
+                # mj_contactForce's normal component: no constraint row, no force; the
+                # first row (elliptic cone, frictionless); else decode the pyramid.
+                if address < 0:
+                    normal = 0.0
+                elif dim == 1 or self._elliptic:
+                    normal = float(efc_force[address])
+                else:
+                    mujoco.mj_contactForce(model, data, j, self._f6)
+                    normal = float(self._f6[0])
+                node_force[node] += normal
+                count += 1
+                penetration = max(penetration, -dist)
+                if normal > 0:
+                    x = float(contact.pos[j, 0])
+                    x_min = min(x_min, x)
+                    x_max = max(x_max, x)
         return ContactState(
             total_force=float(node_force.sum()),
             n_contacts=count,
@@ -347,9 +373,20 @@ def contact_state(model: mujoco.MjModel, data: mujoco.MjData, m: int) -> Contact
     return _ContactLookup(model, m).state(model, data)
 
 
-def _gravity_energy(model: mujoco.MjModel, data: mujoco.MjData) -> float:
-    """-sum_b m_b gravity . x_b (MuJoCo's gravitational term of energy[0]) [J]."""
-    return float(-(model.body_mass[1:] * (data.xipos[1:] @ model.opt.gravity)).sum())
+class _GravityEnergy:
+    """-sum_b m_b gravity . x_b (MuJoCo's gravitational term of energy[0]) [J].
+
+    The masses and the gravity vector are copied once: reading them from the model on
+    every record cost more than the sum.
+    """
+
+    def __init__(self, model: mujoco.MjModel):
+        self._mass = model.body_mass[1:].copy()
+        self._gravity = model.opt.gravity.copy()
+
+    def __call__(self, data: mujoco.MjData) -> float:
+        """The gravitational energy of the state ``data.xipos`` belongs to [J]."""
+        return float(-(self._mass * (data.xipos[1:] @ self._gravity)).sum())
 
 
 @dataclasses.dataclass(frozen=True)
@@ -517,6 +554,7 @@ class DropResult:
 
 
 def _rim_vertical_dof(model: mujoco.MjModel, mount: RimMount) -> int:
+    """The DOF of the rim's vertical translation (whose velocity the drop records)."""
     if mount is RimMount.FREE:
         return int(model.jnt_dofadr[model.joint(names.RIM_FREE_JOINT).id]) + 2
     return int(model.jnt_dofadr[model.joint(names.RIM_VERTICAL_JOINT).id])
@@ -595,7 +633,6 @@ def drop_test(
     mujoco.mj_forward(model, data)
 
     lookup = _ContactLookup(model, m)
-    v_dof = _rim_vertical_dof(model, options.mount)
     dofs = _translational_dofs(model, m, options.mount)
     rest = _RestDetector(dofs, lookup, options.velocity_tol, options.settle_window)
     dt = float(model.opt.timestep)
@@ -607,17 +644,22 @@ def drop_test(
     qpos_times: list[float] = []
     counter = {"steps": 0}
 
+    gravity_energy = _GravityEnergy(model)
+    rim_velocity = np.zeros(6)
+
     def record(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
-        # mj_step leaves the derived quantities (xpos, contacts, energy) at the state
-        # before the step; recompute them at the recorded time. The trajectory is
-        # unchanged (mj_forward does not touch the solver's warm start).
-        mujoco.mj_forward(model, data)
+        # Lagged (stepping.run): mj_step leaves the derived quantities (xpos, cvel,
+        # contacts, efc_force, energy) at the state before the step, and run records them
+        # under that time; qpos, qvel and time have advanced and are not read. The rim
+        # velocity comes from cvel: its linear part at the body origin is the pre-step
+        # qvel of the rim's vertical DOF (free joint and rig slide alike).
         state = lookup.state(model, data)
-        gravity = _gravity_energy(model, data)
+        gravity = gravity_energy(data)
         z_rim = float(data.xpos[rim, 2])
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_XBODY, rim, rim_velocity, 0)
         return {
             "rim_height": z_rim,
-            "rim_velocity": float(data.qvel[v_dof]),
+            "rim_velocity": float(rim_velocity[5]),
             "ground_force": state.total_force,
             "n_contacts": state.n_contacts,
             "penetration": state.penetration,
@@ -648,6 +690,7 @@ def drop_test(
             check_every=max(1, min(200, round(1e-3 / dt))),
             progress=label if progress else False,
             what="drop test",
+            lagged=True,
         )
     except SimulationDivergedError as e:
         raise SimulationDivergedError(
