@@ -37,6 +37,7 @@ import json
 import math
 import os
 import time
+from typing import Protocol
 
 import mujoco
 import numpy as np
@@ -208,20 +209,59 @@ class DropOptions:
 
     def model_config(self, params: TyreParams) -> TyreModelConfig:
         """The generator settings of this drop: contact on, rim released at ``height``."""
-        return TyreModelConfig(
-            belt=self.belt,
-            m=self.m,
-            rim=self.mount,
-            contact=True,
-            damping=self.damping,
-            sidewall_damping=self.sidewall_damping,
-            timestep=self.timestep,
-            tread=self.tread,
-            rim_params=RimParams(mass=self.rim_mass, inertia=self.rim_inertia),
-            height=self.height - lowest_tread_offset(params, self.m, self.tread.radius),
-            gravity=self.gravity,
-            formulation=self.formulation,
+        return _contact_model_config(
+            self, params, mount=self.mount, clearance=self.height, formulation=self.formulation
         )
+
+
+class _ContactRigOptions(Protocol):
+    """The fields that :class:`DropOptions` and ``statics.StaticOptions`` share."""
+
+    belt: Belt
+    m: int
+    rim_mass: float
+    rim_inertia: float
+    tread: TreadParams
+    sidewall_damping: float
+    damping: float
+    timestep: float | None
+    gravity: float
+
+
+def _contact_model_config(
+    options: _ContactRigOptions,
+    params: TyreParams,
+    *,
+    mount: RimMount,
+    clearance: float,
+    formulation: str = "exact",
+) -> TyreModelConfig:
+    """Generator settings of a tyre with tread-floor contact (drops, static loading).
+
+    Args:
+        options: Belt, rim, tread, damping, timestep and gravity settings.
+        params: Tyre parameters (they fix the lowest tread point).
+        mount: How the rim is mounted.
+        clearance: Height of the lowest tread point above the floor [m] (0: touching).
+        formulation: ``exact`` or a formulation of :mod:`tyremjc.formulations`.
+
+    Returns:
+        The settings, contact on.
+    """
+    return TyreModelConfig(
+        belt=options.belt,
+        m=options.m,
+        rim=mount,
+        contact=True,
+        damping=options.damping,
+        sidewall_damping=options.sidewall_damping,
+        timestep=options.timestep,
+        tread=options.tread,
+        rim_params=RimParams(mass=options.rim_mass, inertia=options.rim_inertia),
+        height=clearance - lowest_tread_offset(params, options.m, options.tread.radius),
+        gravity=options.gravity,
+        formulation=formulation,
+    )
 
 
 def lowest_tread_offset(params: TyreParams, m: int, tread_radius: float) -> float:

@@ -46,13 +46,12 @@ from tyremjc import stepping
 from tyremjc.drop import DEFAULT_TREAD
 from tyremjc.drop import _check_non_negative
 from tyremjc.drop import _check_positive
+from tyremjc.drop import _contact_model_config
 from tyremjc.drop import _ContactLookup
 from tyremjc.drop import contact_spec
-from tyremjc.drop import lowest_tread_offset
 from tyremjc.elements import Belt
 from tyremjc.errors import EquilibriumNotReachedError
 from tyremjc.model import RimMount
-from tyremjc.model import RimParams
 from tyremjc.model import TreadParams
 from tyremjc.model import TyreModelConfig
 from tyremjc.model import belt_dof_indices
@@ -129,19 +128,7 @@ class StaticOptions:
 
     def model_config(self, params: TyreParams) -> TyreModelConfig:
         """Generator settings: rig mount, contact on, tread just touching the floor."""
-        return TyreModelConfig(
-            belt=self.belt,
-            m=self.m,
-            rim=RimMount.RIG,
-            contact=True,
-            damping=self.damping,
-            sidewall_damping=self.sidewall_damping,
-            timestep=self.timestep,
-            tread=self.tread,
-            rim_params=RimParams(mass=self.rim_mass, inertia=self.rim_inertia),
-            height=-lowest_tread_offset(params, self.m, self.tread.radius),
-            gravity=self.gravity,
-        )
+        return _contact_model_config(self, params, mount=RimMount.RIG, clearance=0.0)
 
 
 @dataclasses.dataclass(frozen=True)
