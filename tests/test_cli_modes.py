@@ -83,6 +83,9 @@ def test_text_table(capsys):
         (["--solver", "banded"], "solver 'banded' needs mass='lumped'"),
         (["--solver", "sparse"], "pass n_modes"),
         (["--grouping", "size"], "grouping must be one of"),
+        (["--formulation", "sms"], "--formulation sms is a MuJoCo model option"),
+        (["--method", "inverse", "--formulation", "sms"], "ignores the model's 192 equality"),
+        (["--method", "transition", "--formulation", "quick"], "unknown formulation lever"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(capsys, argv, match):
@@ -138,3 +141,18 @@ def test_mujoco_methods_equal_the_lumped_fe_twin(capsys, method):
     assert [rec["n"] for rec in out["modes"]] == twin.table.n.tolist()
     assert set(out["modes"][0]) == {"freq_hz", "n", "group", "radial_fraction", "ring_freq_hz"}
     assert out["method"] == method and out["mass"] == "lumped"
+
+
+def test_transition_modes_of_a_formulation(capsys):
+    # The sms model's modes (added inertia included) against its Bloch twin.
+    from tyremjc import formulations
+    from tyremjc.model import TyreModelConfig
+
+    argv = ["modes", "-m", "16", "--method", "transition", "--formulation", "SMS", "--json"]
+    out = _json(capsys, argv)
+    assert out["formulation"] == "sms"
+    radial = [rec for rec in out["modes"] if rec["group"] == "radial"]
+    spectrum = formulations.spectrum(TyreParams(), TyreModelConfig(m=16, formulation="sms"))
+    for rec in radial:
+        expected = spectrum.radial_omega[rec["n"]] / (2 * np.pi)
+        assert rec["freq_hz"] == pytest.approx(expected, rel=1e-8)

@@ -21,12 +21,18 @@ _TRANSITION_SOLVERS = ("auto", "eig", "reduced")
 def _run(method: str):
     def run(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int):
         solver = args.solver if args.solver in _TRANSITION_SOLVERS else "auto"
-        config = TyreModelConfig(belt=belt, m=m, rim="fixed", scene=False)
+        config = TyreModelConfig(
+            belt=belt, m=m, rim="fixed", scene=False, formulation=args.formulation
+        )
         model = build_model(params, config)
         result = modal.modal_analysis(model, params, config, method=method, solver=solver)
         if args.n_modes is not None:
             raise ValueError("--n-modes is only supported with --method fe.")
-        info = {"mass": "lumped", "timestep_s": float(model.opt.timestep)}
+        info = {
+            "mass": "lumped",
+            "timestep_s": float(model.opt.timestep),
+            "formulation": config.formulation,
+        }
         if method == "transition":
             info["solver"] = solver
         return modes.MethodResult(table=result.table, info=info)

@@ -114,6 +114,11 @@ def _lookup(name: str) -> MethodFunc:
 
 
 def _run_fe(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) -> MethodResult:
+    if getattr(args, "formulation", "exact") != "exact":
+        raise ValueError(
+            f"--formulation {args.formulation} is a MuJoCo model option: use --method "
+            "transition (the finite-element belt of --method fe is the exact one)."
+        )
     result = fe.solve_modes(
         params,
         belt,
@@ -190,6 +195,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         metavar="{branch,rank}",
         help="modal groups of beams: follow the falling rotation branch (default) or pure "
         "frequency rank within each n",
+    )
+    p.add_argument(
+        "--formulation",
+        default="exact",
+        help="transition, inverse: belt formulation of the generated model (tyremjc."
+        "formulations, e.g. sms or fast; default exact); the inverse method refuses those "
+        "with constraints",
     )
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(run=run)
