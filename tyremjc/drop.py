@@ -626,6 +626,8 @@ class _RestDetector:
         self.since: float | None = None
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        # Called after a step: qvel is the new state's, ncon the state's before the step
+        # (no mj_forward in between); at rest in contact both hold for the whole window.
         still = float(np.max(np.abs(data.qvel[self.dofs]))) < self.tol and data.ncon > 0
         if not still:
             self.since = None
