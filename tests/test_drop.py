@@ -21,7 +21,8 @@ from tyremjc.errors import SimulationDivergedError
 from tyremjc.model import TreadParams
 from tyremjc.params import TyreParams
 
-# A small drop: m = 16 keeps it near 1 s of wall time; the rest is the default drop.
+# A small drop of the exact model: m = 16 keeps it near 1 s of wall time; the rest is the
+# default drop. The default formulation (sms) is checked against it separately.
 _M = 16
 # With damping, the total energy (kinetic + springs + gravity + axle-load potential) may
 # only rise after the impact by what the soft contact returns: at most the work stored in
@@ -43,7 +44,7 @@ def params() -> TyreParams:
 
 @pytest.fixture(scope="module")
 def result(params) -> drop.DropResult:
-    return drop.drop_test(params, DropOptions(m=_M))
+    return drop.drop_test(params, DropOptions(m=_M, formulation="exact"))
 
 
 def test_default_drop_settles_and_is_finite(result):
@@ -158,7 +159,7 @@ def test_series_match_mj_forward_at_every_record(params, mount, formulation):
 def test_contact_state_matches_mj_contact_force(params, cone):
     # Independent: per-node sums of mj_contactForce's normal component over the tread-floor
     # contacts, with the rim pushed 2 mm into the floor and a sideways slip (friction on).
-    model = drop.drop_model(params, DropOptions(m=_M, height=0.0))
+    model = drop.drop_model(params, DropOptions(m=_M, formulation="exact", height=0.0))
     model.opt.cone = getattr(mujoco.mjtCone, cone)
     data = mujoco.MjData(model)
     free = model.jnt_qposadr[model.joint(names.RIM_FREE_JOINT).id]
@@ -215,7 +216,7 @@ def test_static_deflection_matches_load_deflection_curve(result, params):
 
 
 def test_rig_mount_gives_the_same_rest_state(result, params):
-    rig = drop.drop_test(params, DropOptions(m=_M, mount="rig"))
+    rig = drop.drop_test(params, DropOptions(m=_M, formulation="exact", mount="rig"))
     assert rig.settled
     assert rig.static_deflection == pytest.approx(
         result.static_deflection, abs=_STATIC_DEFLECTION_ATOL_M
@@ -225,7 +226,7 @@ def test_rig_mount_gives_the_same_rest_state(result, params):
 def test_elastic_energy_is_the_fe_quadratic_form(params):
     # Independent: 1/2 u^T K u with the finite-element twin's K over the belt coordinates
     # (relative to the rim), and the gravity term from the body masses and heights.
-    options = DropOptions(m=_M)
+    options = DropOptions(m=_M, formulation="exact")
     model = drop.drop_model(params, options)
     data = mujoco.MjData(model)
     rng = np.random.default_rng(0)
@@ -249,7 +250,7 @@ def test_height_is_the_tread_clearance(params):
     # Independent: the lowest capsule end in the compiled model, for m = 16 (a node at the
     # bottom) and m = 10 (none there).
     for m in (16, 10):
-        options = DropOptions(m=m, height=0.037)
+        options = DropOptions(m=m, formulation="exact", height=0.037)
         model = drop.drop_model(params, options)
         data = mujoco.MjData(model)
         mujoco.mj_forward(model, data)
@@ -285,14 +286,18 @@ def test_save_npz_and_csv(result, tmp_path):
 
 
 def test_qpos_frames_for_video(params):
-    r = drop.drop_test(params, DropOptions(m=_M, duration=0.02, qpos_interval=0.005))
+    r = drop.drop_test(
+        params, DropOptions(m=_M, formulation="exact", duration=0.02, qpos_interval=0.005)
+    )
     assert r.qpos.shape[1] == drop.drop_model(params, r.options).nq
     assert r.qpos_time[-1] == pytest.approx(r.sim_time)
     assert np.allclose(np.diff(r.qpos_time[:-1]), 0.005, rtol=0.05)
 
 
 def test_divergence_raises_with_time_and_advice(params):
-    options = DropOptions(m=_M, timestep=1e-3, tread=TreadParams(timeconst=0.01), duration=0.2)
+    options = DropOptions(
+        m=_M, formulation="exact", timestep=1e-3, tread=TreadParams(timeconst=0.01), duration=0.2
+    )
     with pytest.raises(SimulationDivergedError, match=r"diverged at t = 0\.0\d+ s") as e:
         drop.drop_test(params, options)
     message = str(e.value)
@@ -421,7 +426,7 @@ def test_cli_video(capsys, tmp_path):
 
 def test_fast_formulation_drop_settles_near_the_exact_one():
     """The fast formulation (issue 9) as a drop option: same physics within its stated cost."""
-    exact = drop.drop_test(options=DropOptions(m=_M, duration=0.6))
+    exact = drop.drop_test(options=DropOptions(m=_M, formulation="exact", duration=0.6))
     fast = drop.drop_test(options=DropOptions(m=_M, duration=0.6, formulation="fast"))
     assert fast.summary()["formulation"] == "inextensible+relrot+jointdamp"  # canonical
     assert fast.timestep > 5 * exact.timestep
@@ -432,3 +437,23 @@ def test_fast_formulation_drop_settles_near_the_exact_one():
     assert abs(fast.static_deflection / exact.static_deflection - 1) < 0.25
     with pytest.raises(ValueError, match="formulation"):
         DropOptions(formulation="quantum")
+
+
+def test_default_formulation_is_sms_and_reproduces_the_exact_drop(params):
+    """The default drop formulation (issue 9) against the exact model at m = 32.
+
+    Measured: peak force +0.6 %, maximum deflection +0.4 %, static deflection -0.01 %,
+    settling within 1 ms; the contact-limited step (2.2e-4 s) lets the tread penetrate
+    1.5 mm at this coarse m (0.3 mm at m = 64).
+    """
+    assert DropOptions().formulation == "sms"
+    exact = drop.drop_test(params, DropOptions(m=32, formulation="exact"))
+    sms = drop.drop_test(params, DropOptions(m=32))
+    assert sms.summary()["formulation"] == "sms"
+    assert sms.timestep > 10 * exact.timestep
+    np.testing.assert_allclose(sms.peak_force, exact.peak_force, rtol=0.01)
+    np.testing.assert_allclose(sms.max_deflection, exact.max_deflection, rtol=0.01)
+    np.testing.assert_allclose(sms.static_deflection, exact.static_deflection, rtol=0.002)
+    assert abs(sms.settle_time - exact.settle_time) < 0.01
+    assert sms.bounce_count == exact.bounce_count
+    assert sms.penetration.max() < 2e-3

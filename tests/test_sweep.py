@@ -138,7 +138,8 @@ def test_common_timestep_is_the_smallest(cases):
 
 
 def test_divergence_is_reported():
-    drop = DROP.replace(timestep=2e-4)  # the exact model at m = 16 needs h < 2/w = 6e-5 s
+    # The exact model at m = 16 needs h < 2/w = 6e-5 s.
+    drop = DROP.replace(timestep=2e-4, formulation="exact")
     with pytest.raises(SimulationDivergedError, match=r"sweep case 0 .*diverged.*timestep"):
         sweep.run(sweep.grid(drop_height=(0.001,)), drop, sweep.SweepOptions(duration=0.05))
 

@@ -44,6 +44,7 @@ import numpy as np
 
 from tyremjc import _naming as names
 from tyremjc import elements
+from tyremjc import formulations
 from tyremjc import stepping
 from tyremjc.elements import Belt
 from tyremjc.errors import SimulationDivergedError
@@ -137,8 +138,11 @@ class DropOptions:
         qpos_interval: Time between recorded ``qpos`` frames (for videos) [s]; None records
             none.
         gravity: Gravitational acceleration [m/s^2].
-        formulation: ``exact`` (the lumped FE twin) or a faster formulation of
-            :mod:`tyremjc.formulations` (e.g. ``fast``), with its own automatic timestep.
+        formulation: A formulation of :mod:`tyremjc.formulations`, with its own automatic
+            timestep: ``sms`` (default: the exact stiffness with selective mass scaling,
+            radial modes n <= 10 within 1 % of the exact model, the drop within 0.5 mm of
+            it, about 30x faster at m = 64) or ``exact`` (the lumped FE twin, the
+            reference), ``fast`` and others.
     """
 
     height: float = 0.02
@@ -158,14 +162,11 @@ class DropOptions:
     record_interval: float = 1e-4
     qpos_interval: float | None = None
     gravity: float = 9.81
-    formulation: str = "exact"
+    formulation: str = "sms"
 
     def __post_init__(self) -> None:
         """Validates every field; each error names its field."""
-        if self.formulation != "exact":
-            from tyremjc import formulations
-
-            object.__setattr__(self, "formulation", formulations.parse(self.formulation))
+        object.__setattr__(self, "formulation", formulations.parse(self.formulation))
         object.__setattr__(self, "belt", Belt.parse(self.belt))
         mount = RimMount.parse(self.mount)
         if mount is RimMount.FIXED:
@@ -445,7 +446,8 @@ class DropResult:
         ground_force: Sum of tread-floor contact normal forces, shape (n,) [N].
         n_contacts: Number of tread-floor contacts, shape (n,) [-].
         penetration: Deepest tread penetration into the floor, shape (n,) [m].
-        kinetic_energy: Kinetic energy, shape (n,) [J].
+        kinetic_energy: Kinetic energy, shape (n,) [J] (with the ``sms`` formulation's
+            added inertia).
         elastic_energy: Energy of the joint and tendon springs, shape (n,) [J].
         potential_energy: Gravitational potential (z = 0 at the floor) plus the axle load's
             potential axle_load * rim_height, shape (n,) [J].
@@ -688,6 +690,8 @@ def drop_test(
 
     gravity_energy = _GravityEnergy(model)
     rim_velocity = np.zeros(6)
+    # The sms rows' added inertia (formulations.sms_inertia) has kinetic energy too.
+    sms_tendons, sms_inertia = formulations.sms_inertia(model)
 
     def record(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, float]:
         # Lagged (stepping.run): mj_step leaves the derived quantities (xpos, cvel,
@@ -705,7 +709,8 @@ def drop_test(
             "ground_force": state.total_force,
             "n_contacts": state.n_contacts,
             "penetration": state.penetration,
-            "kinetic_energy": float(data.energy[1]),
+            "kinetic_energy": float(data.energy[1])
+            + 0.5 * float(np.dot(sms_inertia, data.ten_velocity[sms_tendons] ** 2)),
             "elastic_energy": float(data.energy[0]) - gravity,
             "potential_energy": gravity + options.axle_load * z_rim,
         }

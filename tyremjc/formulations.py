@@ -127,6 +127,7 @@ __all__ = [
     "relative_scale",
     "selective_cap",
     "sms_equality_name",
+    "sms_inertia",
     "spectrum",
     "stable_timestep",
     "timestep",
@@ -1061,6 +1062,29 @@ def model_modes(
     shapes = (joint_to_polar(params, config) @ basis @ y).T
     table = modeid.identify_modes(omega / (2 * np.pi), shapes, m=m, dofs_per_node=a, params=params)
     return FormulationModes(omega=omega, table=table, n_constraints=n_hard)
+
+
+def sms_inertia(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    """The tendons that carry ``sms`` rows in a compiled model, and the rows' inertia.
+
+    The kinetic energy of the added inertia is 1/2 sum_t a_t (dL_t/dt)^2 (MuJoCo's
+    ``data.energy`` counts only the mass matrix's).
+
+    Returns:
+        (tendon ids, shape (k,); a_t = d / ((1 - d) invweight0_t) [kg, kg m^2]), empty
+        without ``sms``.
+    """
+    rows = np.array(
+        [
+            model.eq_type[i] == int(mujoco.mjtEq.mjEQ_TENDON)
+            and model.eq(i).name.startswith("sms_")
+            for i in range(model.neq)
+        ],
+        dtype=bool,
+    )
+    tendons = model.eq_obj1id[rows].astype(int)
+    d = model.eq_solimp[rows, 0]
+    return tendons, d / ((1.0 - d) * model.tendon_invweight0[tendons])
 
 
 def _equality_rows(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -97,8 +97,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--formulation",
         default=DropOptions.formulation,
-        help="belt formulation: exact (the FE twin) or a fast one of tyremjc.formulations, "
-        f"e.g. fast = inextensible+relrot+jointdamp (default {DropOptions.formulation})",
+        help="belt formulation of tyremjc.formulations: sms (exact stiffness, selective mass "
+        "scaling), exact (the FE twin, the reference), fast = inextensible+relrot+jointdamp, "
+        f"... (default {DropOptions.formulation})",
     )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--out", metavar="DIR", default=None, help="write time series and summary")
