@@ -363,16 +363,16 @@ def bench_sim(args: argparse.Namespace) -> dict:
 
 
 def bench_sweep(args: argparse.Namespace) -> dict:
-    """Sweep scaling: 8 default drops (pressure x drop height), 1 and 2 threads, ``fast``."""
-    drop = DropOptions(m=args.sweep_m)
+    """Sweep scaling: 8 default drops (pressure x drop height), 1 and 2 threads."""
+    drop = DropOptions(m=args.sweep_m, formulation=args.sweep_formulation)
     cases = sweep.grid(pressure=(165e3, 220e3, 275e3, 330e3), drop_height=(0.01, 0.02))
     options = sweep.SweepOptions(duration=args.sweep_duration)
-    kw = {"formulation": "fast"}
-    out = sweep.scaling(cases, drop, options, threads=(1, 2), repeat=args.sweep_repeat, **kw)
-    result = sweep.run(cases, drop, options, **kw)
+    out = sweep.scaling(cases, drop, options, threads=(1, 2), repeat=args.sweep_repeat)
+    result = sweep.run(cases, drop, options)
     print(f"sweep: threads {out.nthread.tolist()} speed-up {np.round(out.speedup, 3).tolist()}")
     return {
         "m": args.sweep_m,
+        "formulation": drop.formulation,
         "cases": len(cases),
         "duration": args.sweep_duration,
         "timestep": result.timestep,
@@ -450,8 +450,8 @@ def markdown(result: dict) -> str:
         s = result["sweep"]
         lines += [
             "",
-            f"Sweep: {s['cases']} drops (m = {s['m']}, `fast`, {s['duration']} s each, h ="
-            f" {s['timestep']:.3g} s) through `mujoco.rollout`:",
+            f"Sweep: {s['cases']} drops (m = {s['m']}, `{s['formulation']}`, {s['duration']} s "
+            f"each, h = {s['timestep']:.3g} s) through `mujoco.rollout`:",
             "",
             "| threads | wall [s] | steps/s | speed-up |",
             "|---:|---:|---:|---:|",
@@ -492,6 +492,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--ref-m", type=int, default=128, help="largest m with a drop reference")
     parser.add_argument("--sweep", action="store_true", help="add the sweep scaling")
     parser.add_argument("--sweep-m", type=int, default=64, help="belt size of the sweep")
+    parser.add_argument(
+        "--sweep-formulation",
+        default=DropOptions.formulation,
+        help=f"formulation of the sweep's drops (default {DropOptions.formulation})",
+    )
     parser.add_argument("--sweep-duration", type=float, default=0.3, help="sweep drop [s]")
     parser.add_argument("--sweep-repeat", type=int, default=5, help="sweep timing repeats")
     parser.add_argument("--quick", action="store_true", help="m = 32, 64, three cases, short")

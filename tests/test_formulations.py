@@ -240,10 +240,23 @@ def test_sms_carries_beta_on_its_rows(params):
     np.testing.assert_allclose(damping, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
 
 
-def test_sms_cap_out_of_range_is_refused(params):
-    config = TyreModelConfig(m=16, formulation="sms=1")
-    with pytest.raises(ValueError, match=r"sms cap 1 Hz does not fit m = 16.*impedance"):
-        build_model(params, config)
+def test_sms_rows_beyond_mujocos_impedance_are_clamped_alike(params):
+    # A low cap needs impedances above mjMAXIMP: MuJoCo and the Bloch model clamp alike,
+    # so the model is still its Bloch twin and stable at its automatic step.
+    m = 16
+    config = TyreModelConfig(m=m, formulation="sms=20")
+    model = build_model(params, config)
+    sms = [i for i in range(model.neq) if model.eq(i).name.startswith("sms_")]
+    assert np.max(model.eq_solimp[sms, 0]) == pytest.approx(mujoco.mjMAXIMP, abs=1e-12)
+    spectrum = F.spectrum(params, config)
+    expected = np.sort(
+        np.concatenate(
+            [np.repeat(spectrum.omega[n], modeid.multiplicity(n, m)) for n in range(m // 2 + 1)]
+        )
+    )
+    np.testing.assert_allclose(F.model_modes(model, params, config).omega, expected, rtol=1e-7)
+    assert spectrum.omega_max > 2 * np.pi * 20 * 1.5  # clamped rows sit above the cap
+    assert _transition_radius(model) <= 1.0 + 1e-9
 
 
 # Modal accuracy ------------------------------------------------------------------------------

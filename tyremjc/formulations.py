@@ -442,12 +442,15 @@ def _lumped_weight(coef: np.ndarray, mass: np.ndarray) -> float:
 
 def _sms_rows(
     params: TyreParams, config, f: Formulation, omega_c: float, mass: np.ndarray
-) -> list[tuple[Callable[[int], str], np.ndarray, float]]:
-    """The ``sms`` rows of an element: (tendon name of element i, coefficients, stiffness).
+) -> list[tuple[Callable[[int], str], np.ndarray, float, float]]:
+    """The ``sms`` rows of an element: (name of element i's tendon, coefficients, k, x).
 
-    Every element eigen-tendon (with ``inextensible`` the bending ones) whose inertia ratio
-    x = (k / omega_c^2) c^T M^-1 c (lumped masses) is at least MuJoCo's smallest impedance
-    allows (:data:`SMS_MIN_RATIO`; below it the row would add nothing). The pretension
+    Every element eigen-tendon (with ``inextensible`` the bending ones) gets a row of
+    inertia k / omega_c^2, i.e. the ratio x = (k / omega_c^2) c^T M^-1 c to the tendon's
+    own inertia (lumped masses), if x is at least MuJoCo's smallest impedance allows
+    (:data:`SMS_MIN_RATIO`; below it the row would add nothing). Above
+    :data:`SMS_MAX_RATIO` (MuJoCo's largest impedance; m = 512 and up with the automatic
+    cap) x is clamped there: that tendon is capped a little above omega_c. The pretension
     tendons get none: they carry a large share of the low radial modes' stiffness, so
     inertia on them costs accuracy, and their own frequency grows only as m.
     """
@@ -457,11 +460,12 @@ def _sms_rows(
             return lambda i: bending_tendon_name(i, j)
         return lambda i: names.element_tendon_name(i, j)
 
-    return [
-        (named(j), v, k)
-        for j, (v, k) in enumerate(_stiffness_pieces(params, config, f.inextensible))
-        if k * _lumped_weight(v, mass) / omega_c**2 >= SMS_MIN_RATIO
-    ]
+    rows = []
+    for j, (v, k) in enumerate(_stiffness_pieces(params, config, f.inextensible)):
+        x = k * _lumped_weight(v, mass) / omega_c**2
+        if x >= SMS_MIN_RATIO:
+            rows.append((named(j), v, k, min(x, SMS_MAX_RATIO)))
+    return rows
 
 
 def _bloch_parts(
@@ -495,8 +499,8 @@ def _bloch_parts(
         if omega_c is None:
             omega_c = 2.0 * np.pi * selective_cap(params, config)
         m_el = np.zeros((2 * a, 2 * a))
-        for _, v, k in _sms_rows(params, config, f, omega_c, mass):
-            m_el += (k / omega_c**2) * np.outer(v, v)
+        for _, v, _, x in _sms_rows(params, config, f, omega_c, mass):
+            m_el += (x / _lumped_weight(v, mass)) * np.outer(v, v)
         mass_n += _assemble(m_el, e, a)
     damp = np.zeros(a)
     if a == 3:
@@ -561,7 +565,7 @@ def _tendon_damping(params: TyreParams, config, f: Formulation) -> tuple[np.ndar
     k_passive = k_pos.copy()
     if f.selective_mass:
         omega_c = 2.0 * math.pi * selective_cap(params, config)
-        for _, v, k in _sms_rows(params, config, f, omega_c, _node_mass(params, config, f)):
+        for _, v, k, _ in _sms_rows(params, config, f, omega_c, _node_mass(params, config, f)):
             k_passive -= k * np.outer(v, v)
     nn = np.arange(m // 2 + 1)
     e = np.exp(2j * np.pi * nn / m)[:, None, None]
@@ -892,24 +896,18 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
     h beta k: with the added inertia ignored there, the drop's axle moved by 2 mm
     (m = 128) against 0.35 mm under Euler.
 
-    Raises:
-        ValueError: If a row needs an impedance beyond MuJoCo's ``mjMAXIMP``.
+    x is clamped to :data:`SMS_MAX_RATIO` as in :func:`_sms_rows` (the row's damping still
+    beta k_t).
     """
     omega_c = 2.0 * math.pi * selective_cap(params, config)
     rows = _sms_rows(params, config, f, omega_c, _node_mass(params, config, f))
     beta = config.damping
     model = spec.compile()  # for MuJoCo's own invweight0 of each tendon
     for i in range(config.m):
-        for name_of, _, k in rows:
+        for name_of, _, k, _ in rows:
             tendon = name_of(i)
-            x = k / omega_c**2 * float(model.tendon_invweight0[model.tendon(tendon).id])
-            if not SMS_MIN_RATIO <= x <= SMS_MAX_RATIO:
-                raise ValueError(
-                    f"sms cap {omega_c / (2 * math.pi):.4g} Hz does not fit m = {config.m}: "
-                    f"tendon {tendon!r} needs the constraint impedance {x / (1 + x):.6g}, "
-                    f"outside MuJoCo's [{mujoco.mjMINIMP}, {mujoco.mjMAXIMP}]. Choose a cap "
-                    f"('sms=F', F in Hz) closer to the belt's own frequencies, or another m."
-                )
+            weight = float(model.tendon_invweight0[model.tendon(tendon).id])
+            x = min(k / omega_c**2 * weight, SMS_MAX_RATIO)
             d = x / (1.0 + x)
             eq = spec.add_equality(
                 name=sms_equality_name(tendon),
@@ -919,8 +917,8 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
             )
             eq.data[:] = 0.0
             # Direct reference (solref <= 0): no stiffness; damping b = B / d on the row's
-            # acceleration, i.e. the force (B / d) a_t v_t = beta k_t v_t.
-            eq.solref = [0.0, -beta * omega_c**2 * d]
+            # acceleration, i.e. the force (B / d) a_t v_t = beta k_t v_t, a_t = x / w.
+            eq.solref = [0.0, -beta * k * d * weight / x]
             eq.solimp = [d, d, 0.001, 0.5, 2.0]
             spec.tendon(tendon).damping[0] = 0.0
 
