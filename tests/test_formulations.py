@@ -56,6 +56,8 @@ _RADIAL_RTOL = {
 }
 # The issue's acceptance criterion.
 _ISSUE_RTOL = 2e-2
+# Impedance of the largest sms inertia ratio allowed, x / (1 + x) with x = 5000.
+SMS_X_LIMIT_IMPEDANCE = F.SMS_MAX_RATIO / (1.0 + F.SMS_MAX_RATIO) + 1e-12
 
 
 @pytest.fixture(scope="module")
@@ -240,23 +242,23 @@ def test_sms_carries_beta_on_its_rows(params):
     np.testing.assert_allclose(damping, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
 
 
-def test_sms_rows_beyond_mujocos_impedance_are_clamped_alike(params):
-    # A low cap needs impedances above mjMAXIMP: MuJoCo and the Bloch model clamp alike,
-    # so the model is still its Bloch twin and stable at its automatic step.
-    m = 16
-    config = TyreModelConfig(m=m, formulation="sms=20")
-    model = build_model(params, config)
-    sms = [i for i in range(model.neq) if model.eq(i).name.startswith("sms_")]
-    assert np.max(model.eq_solimp[sms, 0]) == pytest.approx(mujoco.mjMAXIMP, abs=1e-12)
-    spectrum = F.spectrum(params, config)
-    expected = np.sort(
-        np.concatenate(
-            [np.repeat(spectrum.omega[n], modeid.multiplicity(n, m)) for n in range(m // 2 + 1)]
-        )
-    )
-    np.testing.assert_allclose(F.model_modes(model, params, config).omega, expected, rtol=1e-7)
-    assert spectrum.omega_max > 2 * np.pi * 20 * 1.5  # clamped rows sit above the cap
-    assert _transition_radius(model) <= 1.0 + 1e-9
+def test_sms_cap_below_the_floor_is_refused(params):
+    # The floor keeps every row's impedance <= 0.9998 (x = k w / omega_c^2 <= 5000).
+    config = TyreModelConfig(m=16, formulation="sms=20")
+    floor = F.selective_cap_floor(params, config)
+    assert 40.0 < floor < 60.0
+    with pytest.raises(ValueError, match=r"sms cap 20 Hz is too low for m = 16.*at least"):
+        build_model(params, config)
+    ok = build_model(params, config.replace(formulation=f"sms={1.01 * floor:.6g}"))
+    assert np.max(ok.eq_solimp[:, 0]) < SMS_X_LIMIT_IMPEDANCE
+
+
+@pytest.mark.parametrize(("m", "raised"), [(256, False), (512, True)])
+def test_sms_automatic_cap_is_raised_to_the_floor_at_large_m(params, m, raised):
+    config = TyreModelConfig(m=m, formulation="sms")
+    floor = F.selective_cap_floor(params, config)
+    assert (F.selective_cap(params, config) == floor) is raised
+    assert np.abs(F.radial_errors(params, config)).max() <= F.SMS_ACCURACY + 1e-6
 
 
 # Modal accuracy ------------------------------------------------------------------------------

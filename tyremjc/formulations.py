@@ -126,6 +126,7 @@ __all__ = [
     "radial_errors",
     "relative_scale",
     "selective_cap",
+    "selective_cap_floor",
     "sms_equality_name",
     "sms_inertia",
     "spectrum",
@@ -154,7 +155,10 @@ SMS_ACCURACY = 0.01
 #: Inertia ratios x = a_t invweight0_t of an ``sms`` row that MuJoCo's impedance range
 #: [mjMINIMP, mjMAXIMP] = [1e-4, 0.9999] can express, d = x / (1 + x) [-].
 SMS_MIN_RATIO = mujoco.mjMINIMP / (1.0 - mujoco.mjMINIMP)
-SMS_MAX_RATIO = mujoco.mjMAXIMP / (1.0 - mujoco.mjMAXIMP)
+#: Largest inertia ratio of an ``sms`` row the cap may need (impedance 0.9998). Closer to
+#: MuJoCo's own limit (x = 9999) the constraint solver loses accuracy: the m = 512 drop
+#: with rows clamped at 9999 diverged after 0.08 s, with x <= 5000 it ran [-].
+SMS_MAX_RATIO = 5000.0
 
 _TOKENS = (
     "inextensible",
@@ -448,9 +452,7 @@ def _sms_rows(
     Every element eigen-tendon (with ``inextensible`` the bending ones) gets a row of
     inertia k / omega_c^2, i.e. the ratio x = (k / omega_c^2) c^T M^-1 c to the tendon's
     own inertia (lumped masses), if x is at least MuJoCo's smallest impedance allows
-    (:data:`SMS_MIN_RATIO`; below it the row would add nothing). Above
-    :data:`SMS_MAX_RATIO` (MuJoCo's largest impedance; m = 512 and up with the automatic
-    cap) x is clamped there: that tendon is capped a little above omega_c. The pretension
+    (:data:`SMS_MIN_RATIO`; below it the row would add nothing). The pretension
     tendons get none: they carry a large share of the low radial modes' stiffness, so
     inertia on them costs accuracy, and their own frequency grows only as m.
     """
@@ -464,7 +466,7 @@ def _sms_rows(
     for j, (v, k) in enumerate(_stiffness_pieces(params, config, f.inextensible)):
         x = k * _lumped_weight(v, mass) / omega_c**2
         if x >= SMS_MIN_RATIO:
-            rows.append((named(j), v, k, min(x, SMS_MAX_RATIO)))
+            rows.append((named(j), v, k, x))
     return rows
 
 
@@ -499,8 +501,8 @@ def _bloch_parts(
         if omega_c is None:
             omega_c = 2.0 * np.pi * selective_cap(params, config)
         m_el = np.zeros((2 * a, 2 * a))
-        for _, v, _, x in _sms_rows(params, config, f, omega_c, mass):
-            m_el += (x / _lumped_weight(v, mass)) * np.outer(v, v)
+        for _, v, k, _ in _sms_rows(params, config, f, omega_c, mass):
+            m_el += (k / omega_c**2) * np.outer(v, v)
         mass_n += _assemble(m_el, e, a)
     damp = np.zeros(a)
     if a == 3:
@@ -669,16 +671,25 @@ def selective_cap(params: TyreParams, config) -> float:
     Automatic: the lowest cap at which the added inertia lowers no radial mode n <= 10 by
     more than :data:`SMS_ACCURACY` (the other levers of the formulation kept; Bloch,
     bisection to 1e-6). The lowering is about (omega_el(n) / omega_c)^2 / 2, where
-    omega_el(n)^2 is the share of the mode's stiffness carried by the rows, so the cap does
-    not depend on m.
+    omega_el(n)^2 is the share of the mode's stiffness carried by the rows, so that cap
+    does not depend on m; it is raised to :func:`selective_cap_floor` where that is
+    higher (m >= 512 with Table 1).
 
     Raises:
-        ValueError: If the formulation has no ``sms``.
+        ValueError: If the formulation has no ``sms``, or its cap is below the floor.
     """
     f = _config_formulation(config)
     if not f.selective_mass:
         raise ValueError(f"formulation {f.canonical()!r} has no 'sms' lever.")
+    floor = selective_cap_floor(params, config)
     if f.selective_cap is not None:
+        if f.selective_cap < floor:
+            raise ValueError(
+                f"sms cap {f.selective_cap:g} Hz is too low for m = {config.m}: the rows "
+                f"would need impedances above {SMS_MAX_RATIO / (1 + SMS_MAX_RATIO):.4f}, "
+                f"where MuJoCo's solver loses accuracy. Use at least {floor:.4g} Hz, or "
+                "'sms' (automatic)."
+            )
         return f.selective_cap
     scale = _inertia_scale(params, config, f)
     top = min(MODAL_N_MAX, config.m // 2) + 1
@@ -698,7 +709,24 @@ def selective_cap(params: TyreParams, config) -> float:
     while hi / lo > 1.0 + 1e-6:
         mid = math.sqrt(lo * hi)
         lo, hi = (lo, mid) if drop(mid) <= SMS_ACCURACY else (mid, hi)
-    return hi / (2.0 * np.pi)
+    return max(hi / (2.0 * np.pi), floor)
+
+
+def selective_cap_floor(params: TyreParams, config) -> float:
+    """Lowest ``sms`` cap whose rows keep inertia ratios x <= :data:`SMS_MAX_RATIO` [Hz].
+
+    x = (k / omega_c^2) c^T M^-1 c of the stiffest element tendon (lumped masses) grows
+    as m^2 at a fixed cap; the floor is 1887 Hz at m = 512, below the automatic cap up to
+    m = 256.
+    """
+    f = _config_formulation(config)
+    mass = _node_mass(params, config, f)
+    top = max(
+        k * _lumped_weight(v, mass)
+        for v, k in _stiffness_pieces(params, config, f.inextensible)
+        if k > 0.0
+    )
+    return math.sqrt(top / SMS_MAX_RATIO) / (2.0 * math.pi)
 
 
 def _omega_10(params: TyreParams, config) -> float:
@@ -896,8 +924,9 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
     h beta k: with the added inertia ignored there, the drop's axle moved by 2 mm
     (m = 128) against 0.35 mm under Euler.
 
-    x is clamped to :data:`SMS_MAX_RATIO` as in :func:`_sms_rows` (the row's damping still
-    beta k_t).
+    Raises:
+        ValueError: If a row needs an impedance beyond MuJoCo's largest (a cap given too
+            low for m).
     """
     omega_c = 2.0 * math.pi * selective_cap(params, config)
     rows = _sms_rows(params, config, f, omega_c, _node_mass(params, config, f))
@@ -907,7 +936,14 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
         for name_of, _, k, _ in rows:
             tendon = name_of(i)
             weight = float(model.tendon_invweight0[model.tendon(tendon).id])
-            x = min(k / omega_c**2 * weight, SMS_MAX_RATIO)
+            x = k / omega_c**2 * weight
+            if x > mujoco.mjMAXIMP / (1.0 - mujoco.mjMAXIMP):
+                raise ValueError(
+                    f"sms cap {omega_c / (2 * math.pi):.4g} Hz is too low for m = {config.m}: "
+                    f"tendon {tendon!r} needs the constraint impedance {x / (1 + x):.6f}, "
+                    f"above MuJoCo's largest {mujoco.mjMAXIMP}. Use 'sms' (automatic) or a "
+                    f"cap of at least {selective_cap_floor(params, config):.4g} Hz."
+                )
             d = x / (1.0 + x)
             eq = spec.add_equality(
                 name=sms_equality_name(tendon),
@@ -917,8 +953,8 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
             )
             eq.data[:] = 0.0
             # Direct reference (solref <= 0): no stiffness; damping b = B / d on the row's
-            # acceleration, i.e. the force (B / d) a_t v_t = beta k_t v_t, a_t = x / w.
-            eq.solref = [0.0, -beta * k * d * weight / x]
+            # acceleration, i.e. the force (B / d) a_t v_t = beta k_t v_t.
+            eq.solref = [0.0, -beta * omega_c**2 * d]
             eq.solimp = [d, d, 0.001, 0.5, 2.0]
             spec.tendon(tendon).damping[0] = 0.0
 
