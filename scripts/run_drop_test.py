@@ -99,7 +99,8 @@ def plot(result: drop.DropResult, path: pathlib.Path, *, dpi: int = 110) -> path
         fontsize=10,
     )
     fig.suptitle(
-        f"drop test: {o.belt.value}, m = {o.m}, {o.mount.value} rim {o.rim_mass:g} kg + "
+        f"drop test: {o.belt.value}, m = {o.m}, {o.formulation}, {o.mount.value} rim "
+        f"{o.rim_mass:g} kg + "
         f"{o.axle_load:g} N from {o.height * 1e3:g} mm; {result.steps} steps in "
         f"{result.wall_time:.1f} s wall ({result.real_time_factor:.3f}x real time)"
     )
@@ -122,6 +123,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument("-m", type=int, default=d.m, help="number of belt elements")
     parser.add_argument("--duration", type=float, default=d.duration, help="time limit [s]")
+    parser.add_argument(
+        "--formulation",
+        default=d.formulation,
+        help=f"belt formulation (tyremjc.formulations; default {d.formulation}, or exact)",
+    )
     parser.add_argument("--params", metavar="FILE", help="parameter file (.json/.toml, SI)")
     parser.add_argument("--out", default="renders/drop", help="output folder")
     parser.add_argument("--dpi", type=int, default=110, help="PNG resolution")
@@ -137,6 +143,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         belt=args.belt,
         m=args.m,
         duration=args.duration,
+        formulation=args.formulation,
     )
     result = drop.drop_test(params, options, progress=args.progress)
     out = pathlib.Path(args.out)
