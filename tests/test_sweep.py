@@ -120,6 +120,26 @@ def test_rollout_equals_serial_loop(result, cases):
         np.testing.assert_array_equal(np.array(z), result.rim_height[k])
 
 
+def test_default_sms_sweep_equals_serial_drops(cases):
+    # The drop's default formulation (sms: equality rows in the solver) through rollout,
+    # two threads, against a serial mj_step loop of the same model.
+    options = sweep.SweepOptions(duration=0.02, nthread=2)
+    out = sweep.run(cases[:2], DROP, options)
+    models, h = sweep.build_models(cases[:2], DROP)
+    assert models[0].neq == 3 * DROP.m and h == out.timestep
+    states = sweep.initial_states(models, cases[:2], DROP)
+    every = int(round(options.sample_interval / h))
+    data = mujoco.MjData(models[1])
+    mujoco.mj_setState(models[1], data, states[1], mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    data.xfrc_applied[models[1].body("rim").id, 2] = -DROP.axle_load
+    z = [data.qpos[2]]
+    for step in range(1, out.steps + 1):
+        mujoco.mj_step(models[1], data)
+        if step % every == 0:
+            z.append(data.qpos[2])
+    np.testing.assert_array_equal(np.array(z), out.rim_height[1])
+
+
 def test_threads_and_chunks_give_the_same_drops(result, cases):
     threaded = sweep.run(cases, DROP, sweep.SweepOptions(duration=0.04, nthread=2), **FAST)
     np.testing.assert_array_equal(threaded.rim_height, result.rim_height)
