@@ -76,6 +76,31 @@ def test_six_digit_xml_is_not_exact_but_ours_is(params):
     assert _rel(k_full, k_fe) < 1e-14
 
 
+def test_formulation_xml_round_trip_is_exact(params, tmp_path, capsys):
+    """An sms model written by `tyremjc generate` reloads with the same rows and modes.
+
+    The rows' inertia is d / (1 - d) / invweight0: six digits of d (MjSpec.to_xml) would
+    move it by up to 1e-3 relative near d = 0.9998.
+    """
+    from tyremjc import cli
+    from tyremjc import formulations
+
+    config = TyreModelConfig(m=32, formulation="sms", damping=2e-6)
+    built = build_model(params, config)
+    path = tmp_path / "sms.xml"
+    argv = ["generate", "-m", "32", "--formulation", "sms", "--damping", "2e-6", "-o", str(path)]
+    assert cli.main(argv) == 0
+    assert "formulation sms" in capsys.readouterr().out
+    reloaded = mujoco.MjModel.from_xml_path(str(path))
+    assert reloaded.neq == built.neq == 3 * 32
+    np.testing.assert_array_equal(reloaded.eq_solimp, built.eq_solimp)
+    np.testing.assert_array_equal(reloaded.eq_solref, built.eq_solref)
+    np.testing.assert_array_equal(reloaded.tendon_invweight0, built.tendon_invweight0)
+    a = formulations.model_modes(reloaded, params, config).omega
+    b = formulations.model_modes(built, params, config).omega
+    np.testing.assert_allclose(a, b, rtol=1e-12)
+
+
 def _potential_energy(model: mujoco.MjModel, qpos: np.ndarray) -> float:
     model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_GRAVITY

@@ -57,7 +57,9 @@ def to_xml(spec: mujoco.MjSpec) -> str:
 
     Rewrites, from the spec's own double values: body positions, masses and inertias,
     joint axes, positions, stiffness and damping, geom positions and end points, tendon
-    stiffness, damping and joint coefficients, and the option timestep.
+    stiffness, damping and joint coefficients, the solref, solimp and polycoef of
+    equality constraints (the impedance of an ``sms`` row sets its inertia through
+    d / (1 - d)), and the option timestep.
 
     Args:
         spec: The spec (compiled or not).
@@ -70,6 +72,7 @@ def to_xml(spec: mujoco.MjSpec) -> str:
     joints = {j.name: j for j in spec.joints if j.name}
     tendons = {t.name: t for t in spec.tendons if t.name}
     geoms = {g.name: g for g in spec.geoms if g.name}
+    equalities = {e.name: e for e in spec.equalities if e.name}
 
     option = root.find("option")
     if option is not None and "timestep" in option.attrib:
@@ -115,6 +118,16 @@ def to_xml(spec: mujoco.MjSpec) -> str:
             coefs = [wrap.coef for wrap in tendon.path]
             for w, c in zip(wraps, coefs, strict=True):
                 w.set("coef", _fmt(c))
+    equality_root = root.find("equality")
+    for el in equality_root if equality_root is not None else ():
+        eq = equalities.get(el.get("name", ""))
+        if eq is None:
+            continue
+        for attr in ("solref", "solimp"):
+            if attr in el.attrib:
+                el.set(attr, _fmt(getattr(eq, attr)))
+        if "polycoef" in el.attrib:
+            el.set("polycoef", _fmt(eq.data[:5]))
     ET.indent(root, space="  ")
     return ET.tostring(root, encoding="unicode") + "\n"
 

@@ -39,7 +39,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--timestep",
         type=float,
         default=None,
-        help="timestep [s] (default: half the explicit stability limit)",
+        help="timestep [s] (default: half the explicit stability limit; a formulation's "
+        "own automatic one)",
+    )
+    p.add_argument(
+        "--formulation",
+        default="exact",
+        help="belt formulation of tyremjc.formulations (default exact; e.g. sms, fast)",
     )
     add_params_argument(p)
     p.add_argument(
@@ -62,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
         contact=args.contact,
         damping=args.damping,
         timestep=args.timestep,
+        formulation=args.formulation,
     )
     out = args.output
     if out.endswith(os.sep) or os.path.isdir(out):
@@ -77,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
             f.write(mjcf_io.to_xml(tyre_model.build_spec(params, config)))
         target = out
     print(
-        f"wrote {target} ({config.belt.value}, m = {config.m}, rim {config.rim.value}); "
+        f"wrote {target} ({config.belt.value}, m = {config.m}, rim {config.rim.value}, "
+        f"formulation {config.formulation}); "
         f"view with: python -m mujoco.viewer --mjcf={target}"
     )
     return 0
