@@ -159,12 +159,13 @@ def test_mujoco_modes_equal_bloch_spectrum(params, formulation):
 
 def test_transition_method_sees_soft_constraints_as_stiff_springs(params):
     # mjd_transitionFD steps through the constraint solver: the soft inextensibility
-    # (solref 2h, impedance 0.999) gives radial modes within 0.02 % of the rigid limit.
+    # (solref 2h, impedance 0.999, its inertia J^T R^-1 J in the mass) gives radial modes
+    # within 1e-5 of the rigid limit (measured 3e-6).
     config = TyreModelConfig(m=16, formulation="inextensible")
     model = build_model(params, config)
     soft = modal_analysis(model, params, config, method="transition").table.by_group("radial")[1]
     rigid = F.model_modes(model, params, config).table.by_group("radial")[1]
-    np.testing.assert_allclose(soft, rigid, rtol=2e-4)
+    np.testing.assert_allclose(soft, rigid, rtol=1e-5)
 
 
 def test_transition_method_sees_the_sms_inertia(params):
