@@ -81,6 +81,9 @@ def params() -> TyreParams:
         ("hingedamp=5e-5+inextensible", "inextensible+hingedamp=5e-05"),
         ("SMS", "sms"),
         ("sms=1200+inextensible", "inextensible+sms=1200"),
+        ("sms=1e6", "sms=1000000"),  # no '+' of an exponent in the canonical string
+        ("sms=1e16", "sms=1e16"),
+        ("rotary=123456.789", "rotary=123456.789"),
     ],
 )
 def test_parse_canonical(text, canonical):
@@ -103,6 +106,8 @@ def test_parse_canonical(text, canonical):
         ("sms+relrot", r"'sms' and 'relrot' exclude each other"),
         ("sms+jointdamp", r"'sms' excludes 'jointdamp' and 'hingedamp'"),
         ("sms+hingedamp=1e-5", r"'sms' excludes 'jointdamp' and 'hingedamp'"),
+        ("sms=", r"'sms=' needs a number after '='"),
+        ("relrot=", r"'relrot=' needs a number after '='"),
     ],
 )
 def test_parse_errors(text, match):
@@ -180,6 +185,33 @@ def test_transition_method_sees_the_sms_inertia(params):
     assert f[10] < 0.995 * bare[10]  # the 1 % of the automatic cap
 
 
+def test_transition_damping_of_sms_rows(params):
+    # The rows carry beta: the transition method's damping ratios equal those of
+    # (K, C) of the exact model (mjd_inverseFD) with the rows' inertia added to M.
+    base = {"m": 16, "damping": 2e-6, "sidewall_damping": 2000.0}
+    config = TyreModelConfig(**base, formulation="sms")
+    model = build_model(params, config)
+    result = modal_analysis(model, params, config, method="transition")
+    exact = linearize_inverse(build_model(params, TyreModelConfig(**base)))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    mass = exact.mass + constraint_inertia(model, data)
+    nv = model.nv
+    a = np.block(
+        [
+            [np.zeros((nv, nv)), np.eye(nv)],
+            [-np.linalg.solve(mass, exact.stiffness), -np.linalg.solve(mass, exact.damping)],
+        ]
+    )
+    s = np.linalg.eigvals(a)
+    s = s[s.imag > 0]
+    order = np.argsort(np.abs(s))
+    zeta = (-s.real / np.abs(s))[order]
+    mine = result.damping_ratio[np.argsort(result.omega)]
+    assert zeta[-1] > 3e-3  # the capped modes: beta omega_c / 2
+    np.testing.assert_allclose(mine, zeta, rtol=0, atol=5e-6)
+
+
 def test_inverse_method_refuses_constraints(params):
     config = TyreModelConfig(m=16, formulation="sms")
     with pytest.raises(ValueError, match="ignores the model's 48 equality constraints"):
@@ -241,6 +273,32 @@ def test_sms_carries_beta_on_its_rows(params):
         mujoco.mj_forward(model, data)
         damping[:, dof] = -mass @ data.qacc
     np.testing.assert_allclose(damping, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
+
+
+def test_sms_needs_element_stiffness_to_scale(params):
+    config = TyreModelConfig(m=16, belt="truss", formulation="inextensible+sms")
+    with pytest.raises(ValueError, match="'sms' adds no inertia to the truss belt"):
+        build_model(params, config)
+
+
+def test_sms_rows_are_found_under_an_attachment_prefix(params):
+    from dm_control import mjcf
+
+    from tyremjc import mjcf_io
+
+    root = mjcf_io.quarter_car(params, TyreModelConfig(m=16, formulation="sms"))
+    model = mjcf.Physics.from_mjcf_model(root).model.ptr
+    assert model.eq(0).name.endswith("/" + F.sms_equality_name("elem_000_k0"))
+    tendons, inertia = F.sms_inertia(model)
+    assert len(tendons) == 3 * 16 and np.all(inertia > 0)
+    assert not np.any(F._equality_rows(model)[2])  # none of them is a hard constraint
+
+
+def test_sms_cap_keeps_a_gap_above_the_radial_band_at_coarse_m(params):
+    # At m = 8 the 1 % rule alone gave a cap (136 Hz) just above the top radial mode.
+    config = TyreModelConfig(m=8, formulation="sms")
+    top = F.spectrum(params, config.replace(formulation="exact")).radial_omega[4]
+    assert 2 * np.pi * F.selective_cap(params, config) == pytest.approx(F.SMS_GAP * top)
 
 
 def test_sms_cap_below_the_floor_is_refused(params):
@@ -331,6 +389,9 @@ def test_jointdamp_moves_beta_to_the_hinges(params):
 
 def _transition_radius(model: mujoco.MjModel) -> float:
     model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_GRAVITY)
+    # Below the default solver tolerance the finite differences would miss the damping
+    # carried by equality rows (sms): iterate to convergence.
+    model.opt.tolerance = 0.0
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     a = np.zeros((2 * model.nv, 2 * model.nv))
@@ -351,7 +412,7 @@ def test_stable_at_documented_timestep(params, formulation, integrator):
     assert _transition_radius(build_model(params, over)) > 1.0 + 1e-6
 
 
-@pytest.mark.parametrize("formulation", ["exact", "inextensible+rotary=16"])
+@pytest.mark.parametrize("formulation", ["exact", "inextensible+rotary=16", "sms"])
 @pytest.mark.parametrize("integrator", ["implicitfast", "euler"])
 def test_stable_step_bound_is_tight_with_tendon_damping(params, formulation, integrator):
     # beta K on the tendons: explicit under Euler; its node blocks implicit under

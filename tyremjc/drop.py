@@ -20,8 +20,10 @@ Contact model. Every tread capsule collides with the floor with the contact law 
 
 Damping. ``sidewall_damping`` (joint damping on the radial and tangential slides, implicit
 in MuJoCo) damps the low modes and the rim's bounce; ``damping`` (stiffness-proportional
-beta, explicit in the tendons) damps the high belt modes and lowers the automatic timestep
-by the factor sqrt(1 + zeta^2) - zeta, zeta = beta omega_max / 2.
+beta) damps the high belt modes. In the exact formulation it sits on the tendons
+(explicit) and lowers the automatic timestep by the factor sqrt(1 + zeta^2) - zeta,
+zeta = beta omega_max / 2; the default ``sms`` formulation carries it on its inertia rows
+(:mod:`tyremjc.formulations`).
 
 Energies (``mjENBL_ENERGY``): ``data.energy[1]`` is the kinetic energy; ``data.energy[0]``
 is gravity plus the joint and tendon springs, so the elastic energy is ``energy[0]`` minus
@@ -127,8 +129,11 @@ class DropOptions:
         tread: Tread contact law (stiffness via timeconst, damping via dampratio).
         sidewall_damping: Sidewall damping per circumferential length c [N s/m^2], joint
             damping c ds on the node slides (implicit).
-        damping: Stiffness-proportional damping beta [s] (explicit in the tendons).
-        timestep: Timestep [s]; None: half the explicit stability limit.
+        damping: Stiffness-proportional damping beta [s] (explicit: on the tendons, or on
+            the ``sms`` rows).
+        timestep: Timestep [s]; None: the formulation's automatic one
+            (:func:`tyremjc.formulations.timestep`; for ``exact`` half a Gershgorin bound
+            of the explicit stability limit).
         duration: Simulated time limit [s].
         velocity_tol: Rest tolerance: every rim and belt-node translational speed below it
             [m/s].
@@ -141,8 +146,8 @@ class DropOptions:
         formulation: A formulation of :mod:`tyremjc.formulations`, with its own automatic
             timestep: ``sms`` (default: the exact stiffness with selective mass scaling,
             radial modes n <= 10 within 1 % of the exact model, the drop within 0.5 mm of
-            it, about 30x faster at m = 64) or ``exact`` (the lumped FE twin, the
-            reference), ``fast`` and others.
+            it, 19x faster through the drop test at m = 64) or ``exact`` (the lumped FE
+            twin, the reference), ``fast`` and others.
     """
 
     height: float = 0.02
@@ -741,9 +746,10 @@ def drop_test(
         )
     except SimulationDivergedError as e:
         raise SimulationDivergedError(
-            f"{e} In DropOptions: timestep (now {dt:.3g} s; None picks half the explicit "
-            f"stability limit), damping (beta = {options.damping:g} s, explicit: it lowers "
-            f"the stable timestep), sidewall_damping ({options.sidewall_damping:g} N s/m^2), "
+            f"{e} In DropOptions: timestep (now {dt:.3g} s; None picks the formulation's "
+            f"automatic one), formulation (now {options.formulation!r}; 'exact' is the "
+            f"reference), damping (beta = {options.damping:g} s, explicit: it lowers the "
+            f"stable timestep), sidewall_damping ({options.sidewall_damping:g} N s/m^2), "
             f"tread.timeconst ({options.tread.timeconst:g} s, >= 2 timesteps)."
         ) from e
     wall = time.perf_counter() - start

@@ -57,12 +57,14 @@ formulation (``TyreModelConfig.formulation``) is a ``+``-joined list of levers, 
     all M + K_el / omega_c^2. A mode of element stiffness share omega_el^2 then has
     omega^2 = omega_el^2 / (1 + omega_el^2 / omega_c^2) + the rest: the low modes barely
     move while every element mode, membrane, rotation and radial zig-zag alike, is capped
-    at omega_c, so the stable step no longer shrinks with m. The stiffness is exactly
-    the exact model's. The cap f_c = omega_c / 2 pi [Hz] is F, or automatic
-    (:func:`selective_cap`): the lowest that lowers the radial modes n <= 10 by at most
-    :data:`SMS_ACCURACY` = 1 %, about 1240 Hz with Table 1 at any m, which gives a
-    stable step of 2.5e-4 s. MuJoCo's mass matrix only holds couplings along the
-    kinematic tree, so the inertia comes from one equality row per tendon with
+    at omega_c, so the stable step no longer shrinks with m (up to m = 256 with Table 1).
+    The stiffness is exactly the exact model's. The cap f_c = omega_c / 2 pi [Hz] is F,
+    or automatic (:func:`selective_cap`): the lowest that lowers the radial modes n <= 10
+    by at most :data:`SMS_ACCURACY` = 1 %, 1240 Hz with Table 1 for m = 64 to 256, which
+    gives a stable step of 2.5e-4 s; raised at coarse m (a gap above the radial band) and
+    at m >= 512 (a floor that keeps MuJoCo's solver accurate). MuJoCo's mass matrix only
+    holds couplings along the kinematic tree, so the inertia comes from one equality row
+    per tendon with
     ``solref = (0, -B)`` (no reference stiffness): the constraint solver adds
     J^T R^-1 J to the mass, and the impedance is set from MuJoCo's own ``invweight0`` so
     that R^-1 is exactly k_t / omega_c^2 (:func:`_add_selective_mass`). The tendons' beta
@@ -80,8 +82,9 @@ Every formulation is block-circulant like the exact belt, so :func:`spectrum` so
 wave number exactly (Bloch): its frequencies, the stable timestep of the explicit
 integrators (:func:`stable_timestep`) and the radial accuracy against the exact model
 (:func:`radial_errors`) cost O(m). :func:`model_modes` checks the MuJoCo model itself:
-MuJoCo's stiffness and mass (``mjd_inverseFD``) projected on the null space of the
-equality-constraint Jacobian.
+MuJoCo's stiffness and mass (``mjd_inverseFD``), the inertia of the ``sms`` rows
+(1 / R of each row, from the solver) added to the mass, projected on the null space of
+the other equality constraints' Jacobian.
 """
 
 from __future__ import annotations
@@ -110,6 +113,7 @@ __all__ = [
     "PRESETS",
     "RELROT_GAP",
     "SMS_ACCURACY",
+    "SMS_GAP",
     "SMS_MAX_RATIO",
     "SMS_MIN_RATIO",
     "STABILITY_SAFETY",
@@ -152,6 +156,8 @@ RELROT_GAP = 4.5
 MODAL_N_MAX = 10
 #: Automatic ``sms`` cap: the radial modes n <= 10 fall by at most this share [-].
 SMS_ACCURACY = 0.01
+#: ... and the cap is at least this multiple of the highest radial mode held to it [-].
+SMS_GAP = 3.0
 #: Inertia ratios x = a_t invweight0_t of an ``sms`` row that MuJoCo's impedance range
 #: [mjMINIMP, mjMAXIMP] = [1e-4, 0.9999] can express, d = x / (1 + x) [-].
 SMS_MIN_RATIO = mujoco.mjMINIMP / (1.0 - mujoco.mjMINIMP)
@@ -270,18 +276,25 @@ class Formulation:
         if self.inextensible:
             parts.append("inextensible")
         if self.rotary_scale is not None:
-            parts.append(f"rotary={self.rotary_scale:g}")
+            parts.append(f"rotary={_text(self.rotary_scale)}")
         if self.relative_rotation:
             parts.append(
-                "relrot" + ("" if self.relative_scale is None else f"={self.relative_scale:g}")
+                "relrot" + ("" if self.relative_scale is None else f"={_text(self.relative_scale)}")
             )
         if self.hinge_damping > 0.0:
-            parts.append(f"hingedamp={self.hinge_damping:g}")
+            parts.append(f"hingedamp={_text(self.hinge_damping)}")
         if self.joint_damping:
             parts.append("jointdamp")
         if self.selective_mass:
-            parts.append("sms" + ("" if self.selective_cap is None else f"={self.selective_cap:g}"))
+            parts.append(
+                "sms" + ("" if self.selective_cap is None else f"={_text(self.selective_cap)}")
+            )
         return "+".join(parts) or "exact"
+
+
+def _text(value: float) -> str:
+    """A lever's number for the canonical string: 12 digits, no '+' (the lever separator)."""
+    return f"{value:.12g}".replace("e+", "e")
 
 
 def _number(token: str, text: str) -> float:
@@ -318,7 +331,7 @@ def parse_formulation(value: str | Formulation) -> Formulation:
         return Formulation()
     fields: dict[str, object] = {}
     for token in text.split("+"):
-        key, _, arg = token.strip().partition("=")
+        key, sep, arg = token.strip().partition("=")
         known = {"inextensible": "inextensible", "rotary": "rotary_scale"}
         known |= {"relrot": "relative_rotation", "hingedamp": "hinge_damping"}
         known |= {"jointdamp": "joint_damping", "sms": "selective_mass"}
@@ -329,6 +342,8 @@ def parse_formulation(value: str | Formulation) -> Formulation:
             )
         if known[key] in fields:
             raise ValueError(f"formulation lever {key!r} given twice in {value!r}.")
+        if sep and not arg:
+            raise ValueError(f"formulation lever {token.strip()!r} needs a number after '='.")
         if key in ("inextensible", "jointdamp"):
             if arg:
                 raise ValueError(f"{key!r} takes no value, got {token.strip()!r}.")
@@ -446,8 +461,8 @@ def _lumped_weight(coef: np.ndarray, mass: np.ndarray) -> float:
 
 def _sms_rows(
     params: TyreParams, config, f: Formulation, omega_c: float, mass: np.ndarray
-) -> list[tuple[Callable[[int], str], np.ndarray, float, float]]:
-    """The ``sms`` rows of an element: (name of element i's tendon, coefficients, k, x).
+) -> list[tuple[Callable[[int], str], np.ndarray, float]]:
+    """The ``sms`` rows of an element: (name of element i's tendon, coefficients, k).
 
     Every element eigen-tendon (with ``inextensible`` the bending ones) gets a row of
     inertia k / omega_c^2, i.e. the ratio x = (k / omega_c^2) c^T M^-1 c to the tendon's
@@ -466,7 +481,7 @@ def _sms_rows(
     for j, (v, k) in enumerate(_stiffness_pieces(params, config, f.inextensible)):
         x = k * _lumped_weight(v, mass) / omega_c**2
         if x >= SMS_MIN_RATIO:
-            rows.append((named(j), v, k, x))
+            rows.append((named(j), v, k))
     return rows
 
 
@@ -501,7 +516,7 @@ def _bloch_parts(
         if omega_c is None:
             omega_c = 2.0 * np.pi * selective_cap(params, config)
         m_el = np.zeros((2 * a, 2 * a))
-        for _, v, k, _ in _sms_rows(params, config, f, omega_c, mass):
+        for _, v, k in _sms_rows(params, config, f, omega_c, mass):
             m_el += (k / omega_c**2) * np.outer(v, v)
         mass_n += _assemble(m_el, e, a)
     damp = np.zeros(a)
@@ -567,7 +582,7 @@ def _tendon_damping(params: TyreParams, config, f: Formulation) -> tuple[np.ndar
     k_passive = k_pos.copy()
     if f.selective_mass:
         omega_c = 2.0 * math.pi * selective_cap(params, config)
-        for _, v, k, _ in _sms_rows(params, config, f, omega_c, _node_mass(params, config, f)):
+        for _, v, k in _sms_rows(params, config, f, omega_c, _node_mass(params, config, f)):
             k_passive -= k * np.outer(v, v)
     nn = np.arange(m // 2 + 1)
     e = np.exp(2j * np.pi * nn / m)[:, None, None]
@@ -668,12 +683,15 @@ def _inertia_scale(params: TyreParams, config, f: Formulation) -> float:
 def selective_cap(params: TyreParams, config) -> float:
     """The cap f_c of ``sms``: the configured one, else automatic [Hz].
 
-    Automatic: the lowest cap at which the added inertia lowers no radial mode n <= 10 by
-    more than :data:`SMS_ACCURACY` (the other levers of the formulation kept; Bloch,
-    bisection to 1e-6). The lowering is about (omega_el(n) / omega_c)^2 / 2, where
-    omega_el(n)^2 is the share of the mode's stiffness carried by the rows, so that cap
-    does not depend on m; it is raised to :func:`selective_cap_floor` where that is
-    higher (m >= 512 with Table 1).
+    Automatic: the lowest cap at which the added inertia lowers no radial mode
+    n <= min(10, m/2) by more than :data:`SMS_ACCURACY` (the other levers of the
+    formulation kept; Bloch, bisection to 1e-6), but at least :data:`SMS_GAP` times the
+    highest of those radial modes, so that the capped groups stay above the radial band
+    (at m = 8 a cap just above it made the drop's peak force 36 % too high). The lowering
+    is about (omega_el(n) / omega_c)^2 / 2, where omega_el(n)^2 is the share of the mode's
+    stiffness carried by the rows: with Table 1 the cap is 1240 Hz for m = 64 to 256
+    (1218 Hz at m = 32; the gap sets it below). It is raised to
+    :func:`selective_cap_floor` where that is higher (m >= 512).
 
     Raises:
         ValueError: If the formulation has no ``sms``, or its cap is below the floor.
@@ -697,13 +715,14 @@ def selective_cap(params: TyreParams, config) -> float:
         params, config, dataclasses.replace(f, selective_mass=False), scale
     )
     plain = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
+    moving = plain > 0.0  # n = 0, 1 are zero modes without a foundation
 
     def drop(omega_c: float) -> float:
         k_n, mass_n, _, g_n = _bloch_parts(params, config, f, scale, omega_c=omega_c)
         mine = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
-        return float(np.max(1.0 - mine / plain))
+        return float(np.max(1.0 - mine[moving] / plain[moving]))
 
-    lo = hi = float(plain[-1])
+    lo = hi = SMS_GAP * float(plain[-1])
     while drop(hi) > SMS_ACCURACY:
         lo, hi = hi, 2.0 * hi
     while hi / lo > 1.0 + 1e-6:
@@ -721,12 +740,18 @@ def selective_cap_floor(params: TyreParams, config) -> float:
     """
     f = _config_formulation(config)
     mass = _node_mass(params, config, f)
-    top = max(
+    own = [
         k * _lumped_weight(v, mass)
         for v, k in _stiffness_pieces(params, config, f.inextensible)
         if k > 0.0
-    )
-    return math.sqrt(top / SMS_MAX_RATIO) / (2.0 * math.pi)
+    ]
+    if not own:
+        raise ValueError(
+            f"'sms' adds no inertia to the {config.belt.value} belt with 'inextensible': "
+            "its element stiffness is all membrane, which the constraint holds. Drop one "
+            "of the two levers."
+        )
+    return math.sqrt(max(own) / SMS_MAX_RATIO) / (2.0 * math.pi)
 
 
 def _omega_10(params: TyreParams, config) -> float:
@@ -930,10 +955,17 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
     """
     omega_c = 2.0 * math.pi * selective_cap(params, config)
     rows = _sms_rows(params, config, f, omega_c, _node_mass(params, config, f))
+    if not rows:
+        raise ValueError(
+            f"'sms' adds no inertia to the {config.belt.value} belt (m = {config.m}) at the "
+            f"cap {omega_c / (2 * math.pi):.4g} Hz: no element tendon is stiff enough for a "
+            "row (with 'inextensible' a truss's element stiffness is all membrane, held by "
+            "the constraint). Drop 'sms', or give a lower cap."
+        )
     beta = config.damping
     model = spec.compile()  # for MuJoCo's own invweight0 of each tendon
     for i in range(config.m):
-        for name_of, _, k, _ in rows:
+        for name_of, _, k in rows:
             tendon = name_of(i)
             weight = float(model.tendon_invweight0[model.tendon(tendon).id])
             x = k / omega_c**2 * weight
@@ -1058,10 +1090,11 @@ def model_modes(
 ) -> FormulationModes:
     """Modes of a built formulation from MuJoCo's own linearisation.
 
-    K and M come from ``mjd_inverseFD`` (:func:`tyremjc.modal.linearize_inverse`); the
+    K and M come from ``mjd_inverseFD`` (:func:`tyremjc.modal.linearize_inverse`). The
+    inertia rows of ``sms`` add J^T R^-1 J to M (R from the constraint solver); the other
     equality constraints (rows of the tendon Jacobian) are held exactly by projecting both
-    onto the null space of the constraint Jacobian. Soft constraints are stiff springs to
-    the solver; this gives their rigid limit.
+    onto the null space of their Jacobian. Soft constraints are stiff springs to the
+    solver; this gives their rigid limit.
 
     Args:
         model: A fixed-rim model built with ``config``.
@@ -1098,6 +1131,11 @@ def model_modes(
     return FormulationModes(omega=omega, table=table, n_constraints=n_hard)
 
 
+def _is_sms_row(name: str) -> bool:
+    """Whether an equality is an ``sms`` row, also under an attachment prefix (``a/sms_...``)."""
+    return name.rsplit("/", 1)[-1].startswith(sms_equality_name(""))
+
+
 def sms_inertia(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     """The tendons that carry ``sms`` rows in a compiled model, and the rows' inertia.
 
@@ -1110,8 +1148,7 @@ def sms_inertia(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     """
     rows = np.array(
         [
-            model.eq_type[i] == int(mujoco.mjtEq.mjEQ_TENDON)
-            and model.eq(i).name.startswith("sms_")
+            model.eq_type[i] == int(mujoco.mjtEq.mjEQ_TENDON) and _is_sms_row(model.eq(i).name)
             for i in range(model.neq)
         ],
         dtype=bool,
@@ -1148,5 +1185,5 @@ def _equality_rows(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.nd
     weights = np.zeros(model.neq)
     is_eq = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
     weights[data.efc_id[is_eq]] = 1.0 / data.efc_R[is_eq]
-    hard = np.array([not model.eq(i).name.startswith("sms_") for i in range(model.neq)])
+    hard = np.array([not _is_sms_row(model.eq(i).name) for i in range(model.neq)])
     return rows, weights, hard

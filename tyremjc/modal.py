@@ -145,23 +145,33 @@ class ModalResult:
 
 
 class _Disabled:
-    """Context manager: gravity and contact off (and optionally explicit Euler), restored."""
+    """Context manager: gravity and contact off (and optionally explicit Euler), restored.
+
+    With equality constraints the solver tolerance is set to 0 as well: a finite-difference
+    perturbation changes the rows' reference acceleration by less than the default
+    tolerance (1e-8), so the solver would stop at once and the difference would miss the
+    rows' damping (measured: zeta 4e-8 instead of 3.5e-3 for an ``sms`` capped mode).
+    """
 
     def __init__(self, model: mujoco.MjModel, *, explicit_euler: bool = False):
         self.model = model
         self.explicit_euler = explicit_euler
 
     def __enter__(self) -> mujoco.MjModel:
-        self.saved = (self.model.opt.disableflags, self.model.opt.integrator)
+        opt = self.model.opt
+        self.saved = (opt.disableflags, opt.integrator, opt.tolerance)
         flags = mujoco.mjtDisableBit.mjDSBL_GRAVITY | mujoco.mjtDisableBit.mjDSBL_CONTACT
         if self.explicit_euler:
             flags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
-            self.model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
-        self.model.opt.disableflags = self.saved[0] | int(flags)
+            opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+        if self.model.neq:
+            opt.tolerance = 0.0
+        opt.disableflags = self.saved[0] | int(flags)
         return self.model
 
     def __exit__(self, *exc: object) -> None:
-        self.model.opt.disableflags, self.model.opt.integrator = self.saved
+        opt = self.model.opt
+        opt.disableflags, opt.integrator, opt.tolerance = self.saved
 
 
 def _data_at(model: mujoco.MjModel, qpos: np.ndarray | None) -> mujoco.MjData:

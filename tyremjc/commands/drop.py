@@ -84,7 +84,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--timestep",
         type=float,
         default=None,
-        help="timestep [s] (default: half the explicit stability limit)",
+        help="timestep [s] (default: the formulation's automatic one)",
     )
     p.add_argument("--video", metavar="PATH", default=None, help="render the drop to a video")
     p.add_argument("--video-fps", type=float, default=30.0, help="video frame rate (default 30)")
