@@ -52,6 +52,18 @@ def _num(v: float) -> str:
     return repr(v)
 
 
+def _rewrite(el: ET.Element, obj: object, attrs: tuple[str, ...], *, first: bool = False) -> None:
+    """Sets the attributes of ``el`` that it has from ``obj``'s values, full precision.
+
+    ``first``: the value is a polynomial array (MjSpec stiffness, damping): write its
+    first coefficient.
+    """
+    for attr in attrs:
+        if attr in el.attrib:
+            value = getattr(obj, attr)
+            el.set(attr, _fmt(value[0] if first else value))
+
+
 def to_xml(spec: mujoco.MjSpec) -> str:
     """Writes the spec as MJCF with full-precision numbers where physics needs them.
 
@@ -93,12 +105,8 @@ def to_xml(spec: mujoco.MjSpec) -> str:
         joint = joints.get(el.get("name", ""))
         if joint is None:
             continue
-        for attr in ("axis", "pos"):
-            if attr in el.attrib:
-                el.set(attr, _fmt(getattr(joint, attr)))
-        for attr in ("stiffness", "damping"):
-            if attr in el.attrib:
-                el.set(attr, _fmt(getattr(joint, attr)[0]))
+        _rewrite(el, joint, ("axis", "pos"))
+        _rewrite(el, joint, ("stiffness", "damping"), first=True)
     for el in root.iter("geom"):
         geom = geoms.get(el.get("name", ""))
         if geom is None:
@@ -111,9 +119,7 @@ def to_xml(spec: mujoco.MjSpec) -> str:
     if tendon_root is not None:
         for el in tendon_root.iter("fixed"):
             tendon = tendons[el.get("name")]
-            for attr in ("stiffness", "damping"):
-                if attr in el.attrib:
-                    el.set(attr, _fmt(getattr(tendon, attr)[0]))
+            _rewrite(el, tendon, ("stiffness", "damping"), first=True)
             wraps = list(el.iter("joint"))
             coefs = [wrap.coef for wrap in tendon.path]
             for w, c in zip(wraps, coefs, strict=True):
@@ -123,9 +129,7 @@ def to_xml(spec: mujoco.MjSpec) -> str:
         eq = equalities.get(el.get("name", ""))
         if eq is None:
             continue
-        for attr in ("solref", "solimp"):
-            if attr in el.attrib:
-                el.set(attr, _fmt(getattr(eq, attr)))
+        _rewrite(el, eq, ("solref", "solimp"))
         if "polycoef" in el.attrib:
             el.set("polycoef", _fmt(eq.data[:5]))
     ET.indent(root, space="  ")
