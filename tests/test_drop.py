@@ -376,20 +376,8 @@ def test_cli_video_unavailable_is_a_clear_error(capsys, monkeypatch):
     assert "video rendering is not available" in err
 
 
-def _load_script(name: str):
-    import importlib.util
-    import pathlib
-
-    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"_script_{name}", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_run_drop_test_script(tmp_path, capsys):
-    script = _load_script("run_drop_test")
+def test_run_drop_test_script(tmp_path, capsys, load_script):
+    script = load_script("run_drop_test")
     argv = ["-m", "16", "--duration", "0.06", "--load-n", "500", "--out", str(tmp_path)]
     assert script.main(argv) == 0
     stem = "drop_beamstring_m16_free_h20mm_rim10kg_load500N"

@@ -6,10 +6,7 @@ No timings here: speed is measured by scripts/bench_sim.py (docs/performance.md)
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import pathlib
-import sys
 
 import mujoco
 import numpy as np
@@ -455,17 +452,8 @@ def test_drop_runs_at_documented_timestep(params, formulation, integrator):
 # The benchmark script (smoke test, tiny) --------------------------------------------------------
 
 
-def _load_script(name: str):
-    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"_script_{name}", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_bench_sim_script(tmp_path, capsys):
-    script = _load_script("bench_sim")
+def test_bench_sim_script(tmp_path, capsys, load_script):
+    script = load_script("bench_sim")
     out = tmp_path / "sim.json"
     md = tmp_path / "sim.md"
     argv = ["--m", "16", "--cases", "fast/implicitfast", "--duration", "0.01", "--repeat", "1"]

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import pathlib
 import xml.etree.ElementTree as ET
@@ -17,13 +16,6 @@ from tyremjc.model import build_spec
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 MODELS = ROOT / "models"
 FOLDERS = sorted(p for p in MODELS.iterdir() if p.is_dir() and p.name != "common")
-
-
-def _load_script(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def test_expected_models_are_committed():
@@ -62,9 +54,9 @@ def _assert_same_xml(got: ET.Element, want: ET.Element, path: str = "") -> None:
         _assert_same_xml(g, w, here)
 
 
-def test_regenerated_models_match_committed(tmp_path):
+def test_regenerated_models_match_committed(tmp_path, load_script):
     """A change of the generator shows up as a diff against models/."""
-    script = _load_script("regenerate_models")
+    script = load_script("regenerate_models")
     assert script.main(["--out", str(tmp_path)]) == 0
     for name in script.MODELS:
         for file in ("tyre.xml", "scene.xml"):

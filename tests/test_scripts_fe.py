@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import pathlib
-import sys
 
 import numpy as np
 
@@ -26,16 +24,8 @@ FIGURES = (
 )
 
 
-def _load_script(name: str):
-    spec = importlib.util.spec_from_file_location(f"_script_{name}", _SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_fe_figures_script(tmp_path, capsys):
-    script = _load_script("fe_figures")
+def test_fe_figures_script(tmp_path, capsys, load_script):
+    script = load_script("fe_figures")
     argv = ["--out", str(tmp_path), "--m-order", "16", "--m-large", "40"]
     argv += ["--m-list", "16,32", "--m-ref", "64", "--dpi", "40"]
     assert script.main(argv) == 0
@@ -71,8 +61,8 @@ def test_fe_figures_script(tmp_path, capsys):
     assert r16.size == 9 and np.all(r16 > 0.999) and r16[-1] > 1.2
 
 
-def test_bench_fe_updates_only_its_section(tmp_path, capsys):
-    bench = _load_script("bench")
+def test_bench_fe_updates_only_its_section(tmp_path, capsys, load_script):
+    bench = load_script("bench")
     md = tmp_path / "BENCHMARKS.md"
     md.write_text(
         "# Benchmarks\n\n<!-- bench:fe:begin -->\nold table\n<!-- bench:fe:end -->\n\n"

@@ -1,21 +1,13 @@
-import importlib.util
 import json
-import pathlib
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
 
-
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_inflation_study_script(tmp_path):
-    assert _load("inflation_study").main(["--out", str(tmp_path), "-m", "16", "--dpi", "40"]) == 0
+def test_inflation_study_script(tmp_path, load_script):
+    assert (
+        load_script("inflation_study").main(["--out", str(tmp_path), "-m", "16", "--dpi", "40"])
+        == 0
+    )
     for name in (
         "fig11_inflation_equilibria.png",
         "fig12a_sidewall_stiffness.png",

@@ -1,24 +1,8 @@
-import importlib.util
 import json
-import pathlib
-import sys
-
-ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
-def _load(name):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    try:
-        spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    finally:
-        sys.path.pop(0)
-    return module
-
-
-def test_validate_modes_script(tmp_path):
-    script = _load("validate_modes")
+def test_validate_modes_script(tmp_path, load_script):
+    script = load_script("validate_modes")
     argv = ["--out", str(tmp_path), "--m-list", "16", "--plot-m", "16", "--dpi", "40"]
     assert script.main(argv) == 0
     data = json.loads((tmp_path / "validate_modes.json").read_text())
@@ -29,8 +13,8 @@ def test_validate_modes_script(tmp_path):
     assert (tmp_path / "mujoco_ring_ratios.png").stat().st_size > 1000
 
 
-def test_bench_modal_runs(tmp_path, capsys):
-    bench = _load("bench")
+def test_bench_modal_runs(tmp_path, capsys, load_script):
+    bench = load_script("bench")
     out = tmp_path / "BENCH.md"
     assert bench.main(["modal", "--m", "16", "--repeat", "1", "--write", str(out)]) == 0
     text = out.read_text()

@@ -5,11 +5,9 @@ Also covers tyremjc/plotting.py, which the scripts drive.
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import pathlib
-import sys
 
 import pytest
 
@@ -23,21 +21,13 @@ _TABLE1_ATOL_HZ = 0.05
 _PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
-def _load_script(name: str):
-    spec = importlib.util.spec_from_file_location(f"_script_{name}", _SCRIPTS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module
-    spec.loader.exec_module(module)
-    return module
-
-
 def _check_png(path: pathlib.Path) -> None:
     assert path.read_bytes()[:8] == _PNG_MAGIC
     assert 5_000 < path.stat().st_size < 500_000  # drawn, and small enough to commit
 
 
-def test_ring_modes_script(tmp_path, capsys):
-    script = _load_script("ring_modes")
+def test_ring_modes_script(tmp_path, capsys, load_script):
+    script = load_script("ring_modes")
     assert script.main(["--out", str(tmp_path), "--dpi", "60"]) == 0
     for name in ("fig2a_ring_frequency_order.png", "fig2b_ring_participation.png"):
         _check_png(tmp_path / name)
@@ -56,8 +46,8 @@ def test_ring_modes_script(tmp_path, capsys):
     assert "wrote" in capsys.readouterr().out
 
 
-def test_ring_sensitivity_script(tmp_path):
-    script = _load_script("ring_sensitivity")
+def test_ring_sensitivity_script(tmp_path, load_script):
+    script = load_script("ring_sensitivity")
     assert script.main(["--out", str(tmp_path), "--dpi", "60", "--n-modes", "12"]) == 0
     for name in ("fig3_ring_sensitivity_radial.png", "fig4_ring_sensitivity_tangential.png"):
         _check_png(tmp_path / name)
@@ -74,10 +64,10 @@ def test_ring_sensitivity_script(tmp_path):
     assert min(range(12), key=kr.__getitem__) == 2
 
 
-def test_scripts_read_params_file(tmp_path):
+def test_scripts_read_params_file(tmp_path, load_script):
     params_file = tmp_path / "p.json"
     params_file.write_text('{"tangential_stiffness": 1.2974e6}')
-    script = _load_script("ring_modes")
+    script = load_script("ring_modes")
     out = tmp_path / "out"
     assert script.main(["--out", str(out), "--params", str(params_file), "--dpi", "40"]) == 0
     data = json.loads((out / "ring_modes.json").read_text())
@@ -88,8 +78,8 @@ def test_scripts_read_params_file(tmp_path):
 
 
 @pytest.mark.parametrize("script", ["ring_modes", "ring_sensitivity"])
-def test_script_help_is_the_docstring(script, capsys):
-    module = _load_script(script)
+def test_script_help_is_the_docstring(script, capsys, load_script):
+    module = load_script(script)
     with pytest.raises(SystemExit) as exc:
         module.main(["--help"])
     assert exc.value.code == 0
