@@ -1168,6 +1168,8 @@ def _equality_rows(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.nd
     Raises:
         ValueError: For an equality that is not on a tendon.
     """
+    from tyremjc.modal import equality_rows
+
     if np.any(model.eq_type != int(mujoco.mjtEq.mjEQ_TENDON)):
         raise ValueError("model_modes handles tendon equality constraints only.")
     data = mujoco.MjData(model)
@@ -1177,13 +1179,9 @@ def _equality_rows(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray, np.nd
         mujoco.mj_forward(model, data)
     finally:
         model.opt.disableflags = saved
-    jac = np.zeros((model.ntendon, model.nv))
-    mujoco.mju_sparse2dense(
-        jac, data.ten_J, model.ten_J_rownnz, model.ten_J_rowadr, model.ten_J_colind
-    )
-    rows = jac[model.eq_obj1id]
+    jac, r, eq_id = equality_rows(model, data)  # one row per tendon equality
+    rows = np.zeros((model.neq, model.nv))
     weights = np.zeros(model.neq)
-    is_eq = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
-    weights[data.efc_id[is_eq]] = 1.0 / data.efc_R[is_eq]
+    rows[eq_id], weights[eq_id] = jac, 1.0 / r
     hard = np.array([not _is_sms_row(model.eq(i).name) for i in range(model.neq)])
     return rows, weights, hard

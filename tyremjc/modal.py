@@ -59,6 +59,7 @@ __all__ = [
     "ModalMethod",
     "ModalResult",
     "constraint_inertia",
+    "equality_rows",
     "linearize_inverse",
     "linearize_transition",
     "modal_analysis",
@@ -191,6 +192,30 @@ def _full_mass(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     return mass
 
 
+def equality_rows(
+    model: mujoco.MjModel, data: mujoco.MjData
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The equality constraint rows of the solver's current problem.
+
+    Args:
+        model: The model.
+        data: Its data after ``mj_forward``.
+
+    Returns:
+        (Jacobian rows, shape (k, nv); R of each row, shape (k,) [1/kg, ...]; the equality
+        each row belongs to, shape (k,)); k = 0 without equality constraints.
+    """
+    rows = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    jac = np.zeros((data.nefc, model.nv))
+    if mujoco.mj_isSparse(model):
+        mujoco.mju_sparse2dense(
+            jac, data.efc_J, data.efc_J_rownnz, data.efc_J_rowadr, data.efc_J_colind
+        )
+    else:
+        jac[:] = data.efc_J.reshape(data.nefc, model.nv)
+    return jac[rows], data.efc_R[rows], data.efc_id[rows]
+
+
 def constraint_inertia(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
     """Inertia J^T R^-1 J that MuJoCo's solver adds with the equality rows, (nv, nv).
 
@@ -207,18 +232,8 @@ def constraint_inertia(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray
     Returns:
         The added inertia [kg, kg m, kg m^2].
     """
-    rows = data.efc_type == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
-    if not np.any(rows):
-        return np.zeros((model.nv, model.nv))
-    jac = np.zeros((data.nefc, model.nv))
-    if mujoco.mj_isSparse(model):
-        mujoco.mju_sparse2dense(
-            jac, data.efc_J, data.efc_J_rownnz, data.efc_J_rowadr, data.efc_J_colind
-        )
-    else:
-        jac[:] = data.efc_J.reshape(data.nefc, model.nv)
-    j = jac[rows]
-    return j.T @ (j / data.efc_R[rows, None])
+    j, r, _ = equality_rows(model, data)
+    return j.T @ (j / r[:, None])
 
 
 def linearize_transition(
