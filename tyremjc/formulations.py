@@ -90,6 +90,7 @@ the other equality constraints' Jacobian.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from collections.abc import Callable
 
@@ -709,6 +710,17 @@ def selective_cap(params: TyreParams, config) -> float:
                 "'sms' (automatic)."
             )
         return f.selective_cap
+    return max(_automatic_cap(params, config), floor)
+
+
+@functools.lru_cache(maxsize=64)
+def _automatic_cap(params: TyreParams, config) -> float:
+    """The accuracy- and gap-bound cap of :func:`selective_cap` [Hz].
+
+    Cached: building one model asks for it four times (timestep, stable step, tendon
+    damping, the rows), each a bisection of about 30 Bloch spectra.
+    """
+    f = _config_formulation(config)
     scale = _inertia_scale(params, config, f)
     top = min(MODAL_N_MAX, config.m // 2) + 1
     k_n, mass_n, _, g_n = _bloch_parts(
@@ -728,7 +740,7 @@ def selective_cap(params: TyreParams, config) -> float:
     while hi / lo > 1.0 + 1e-6:
         mid = math.sqrt(lo * hi)
         lo, hi = (lo, mid) if drop(mid) <= SMS_ACCURACY else (mid, hi)
-    return max(hi / (2.0 * np.pi), floor)
+    return hi / (2.0 * np.pi)
 
 
 def selective_cap_floor(params: TyreParams, config) -> float:
