@@ -114,7 +114,7 @@ def _lookup(name: str) -> MethodFunc:
 
 
 def _run_fe(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) -> MethodResult:
-    if getattr(args, "formulation", "exact") != "exact":
+    if args.formulation != "exact":
         raise ValueError(
             f"--formulation {args.formulation} is a MuJoCo model option: use --method "
             "transition (the finite-element belt of --method fe is the exact one)."
