@@ -968,11 +968,16 @@ def _add_selective_mass(spec: mujoco.MjSpec, params: TyreParams, config, f: Form
     omega_c = 2.0 * math.pi * selective_cap(params, config)
     rows = _sms_rows(params, config, f, omega_c, _node_mass(params, config, f))
     if not rows:
+        advice = (
+            "with 'inextensible' a truss's element stiffness is all membrane, held by the "
+            "constraint: drop 'sms' or 'inextensible'"
+            if f.inextensible
+            else "give a lower cap ('sms=F', F in Hz) or drop 'sms'"
+        )
         raise ValueError(
             f"'sms' adds no inertia to the {config.belt.value} belt (m = {config.m}) at the "
             f"cap {omega_c / (2 * math.pi):.4g} Hz: no element tendon is stiff enough for a "
-            "row (with 'inextensible' a truss's element stiffness is all membrane, held by "
-            "the constraint). Drop 'sms', or give a lower cap."
+            f"row; {advice}."
         )
     beta = config.damping
     model = spec.compile()  # for MuJoCo's own invweight0 of each tendon
