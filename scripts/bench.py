@@ -34,9 +34,9 @@ from collections.abc import Sequence
 import numpy as np
 import scipy
 
-from tyremjc import fe
-from tyremjc.elements import Belt
 from tyremjc.params import TyreParams
+from tyremjc.theory import fe
+from tyremjc.theory.elements import Belt
 
 FE_SOLVERS = ("dense", "sparse", "banded", "bloch", "dense-freq", "banded-freq", "bloch-freq")
 DEFAULT_M = (32, 64, 128, 256, 512, 1024)

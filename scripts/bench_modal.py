@@ -16,10 +16,10 @@ import mujoco
 import numpy as np
 import scipy.linalg
 
-from tyremjc import modal
-from tyremjc.model import TyreModelConfig
-from tyremjc.model import build_model
-from tyremjc.model import build_spec
+from tyremjc.analysis import modal
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.build.tyre import build_model
+from tyremjc.build.tyre import build_spec
 from tyremjc.params import TyreParams
 
 
@@ -100,7 +100,7 @@ def markdown(rows: list[dict], info: dict, belt: str) -> str:
         f"Belt `{belt}`, fixed rim, Table 1. Wall time [s], best of repeats (one from "
         "m = 512). Pipelines are `modal.modal_analysis(method='transition')` end to end: "
         "build + compile, the linearisation (centred differences: `mjd_transitionFD`, or "
-        "the same differences coloured by the belt's sparsity, `tyremjc.colored_fd`), the "
+        "the same differences coloured by the belt's sparsity, `tyremjc.analysis.colored_fd`), the "
         "block-circulant (DFT) eigensolver (or a dense generalized one: `+dense`), mode "
         "identification. `eigh` is a dense `scipy.linalg.eigh(K, M)` with eigenvectors of "
         "the same K and M in the same run: the issue's limit. `agree`: largest relative "

@@ -4,11 +4,11 @@ For each case (formulation x integrator) and belt size m it reports:
 
 * the timestep ``h`` the generator picks (``TyreModelConfig.timestep = None``; for the
   ``discrete`` integrator of the exact model, the accuracy rule of
-  :func:`tyremjc.formulations.timestep`), and the stable step of the linear fixed-rim belt
-  predicted per wave number (:func:`tyremjc.formulations.stable_timestep`);
+  :func:`tyremjc.build.spectrum.timestep`), and the stable step of the linear fixed-rim belt
+  predicted per wave number (:func:`tyremjc.build.spectrum.stable_timestep`);
 * steps/s and the real-time factor RTF = steps/s x h of the default drop on one core
-  (Python loop of ``mj_step``): the drop test of :mod:`tyremjc.drop` with its defaults
-  (:class:`~tyremjc.drop.DropOptions`: beam+string belt on a free 10 kg rim, 2 kN axle
+  (Python loop of ``mj_step``): the drop test of :mod:`tyremjc.sim.drop` with its defaults
+  (:class:`~tyremjc.sim.drop.DropOptions`: beam+string belt on a free 10 kg rim, 2 kN axle
   load, stiff tread contact, sidewall damping 2000 N s/m^2, beta = 2e-6 s, elliptic cone,
   released 2 cm above the floor), built with the case's formulation and integrator. It is
   timed from the moment of impact (tread 0.5 mm above the floor, falling at the speed of the
@@ -28,7 +28,7 @@ For each case (formulation x integrator) and belt size m it reports:
   damping of radial n = 10, and, for m <= ``--ref-m``, the largest difference of the axle
   height from the exact model's drop (implicitfast at its automatic step) over the run.
 
-``--sweep`` adds the batched-sweep scaling (:func:`tyremjc.sweep.scaling`, 1 and 2 threads).
+``--sweep`` adds the batched-sweep scaling (:func:`tyremjc.sim.sweep.scaling`, 1 and 2 threads).
 
 Usage:
   python scripts/bench_sim.py [--m M,M,...] [--cases C,C,...] [--duration S] [--budget S]
@@ -56,15 +56,17 @@ import mujoco
 import numpy as np
 
 from tyremjc import _naming as names
-from tyremjc import fe
-from tyremjc import formulations
-from tyremjc import sweep
-from tyremjc.drop import DropOptions
-from tyremjc.drop import contact_spec
-from tyremjc.model import TyreModelConfig
-from tyremjc.model import belt_qpos_indices
-from tyremjc.model import build_model
+from tyremjc.analysis import formulation_modes
+from tyremjc.build import spectrum as bloch
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.build.tyre import belt_qpos_indices
+from tyremjc.build.tyre import build_model
 from tyremjc.params import TyreParams
+from tyremjc.sim import sweep
+from tyremjc.sim.drop import DROP_TYRE
+from tyremjc.sim.drop import DropOptions
+from tyremjc.sim.rig import contact_spec
+from tyremjc.theory import fe
 
 DEFAULT_M = (32, 64, 128, 256, 512)
 IMPACT_CLEARANCE = 5e-4  # [m]
@@ -94,10 +96,7 @@ CASES = {
         Case("exact", "discrete"),
         Case("exact", "discrete", 1e-5),
         Case("inextensible", "implicitfast"),
-        Case("rotary=16", "implicitfast"),
         Case("relrot", "implicitfast"),
-        Case("hingedamp=5e-05", "implicitfast"),
-        Case("inextensible+rotary=16", "implicitfast"),
         Case("fast", "implicitfast"),
         Case("fast", "euler"),
         Case("fast", "implicit"),
@@ -123,12 +122,12 @@ def machine_info() -> dict[str, str | int]:
 def case_config(case: Case, m: int, timestep: float | None = None) -> TyreModelConfig:
     """The default drop's configuration for a case (timestep None: the generator's)."""
     params = TyreParams()
-    drop = DropOptions(m=m)
+    drop = DropOptions(tyre=DROP_TYRE.replace(m=m))
     config = sweep.model_config(
         params, drop, formulation=case.formulation, integrator=case.integrator
     )
     if timestep is None and case.formulation == "exact" and case.integrator == "discrete":
-        timestep = formulations.timestep(params, config)
+        timestep = bloch.timestep(params, config)
     return config.replace(timestep=timestep)
 
 
@@ -136,7 +135,7 @@ def impact_model(
     params: TyreParams, config: TyreModelConfig, tolerance: float | None
 ) -> tuple[mujoco.MjModel, np.ndarray]:
     """The default drop's model and its full-physics state at impact."""
-    drop = DropOptions(m=config.m)
+    drop = DropOptions(tyre=DROP_TYRE.replace(m=config.m))
     model = contact_spec(params, config).compile()
     if tolerance is not None:
         model.opt.tolerance = tolerance
@@ -280,7 +279,7 @@ def pluck(
     idx = np.flatnonzero((table.n == n) & (table.group == "radial"))[0]
     shape, f0 = table.shapes[idx], table.freq_hz[idx]
     # Express the exact shape in the formulation's joint coordinates.
-    q = np.linalg.solve(formulations.joint_to_polar(params, fixed), shape)
+    q = np.linalg.solve(formulation_modes.joint_to_polar(params, fixed), shape)
     data = mujoco.MjData(model)
     qi = belt_qpos_indices(model, m, a)
     data.qpos[qi] = 1e-4 * q / np.abs(q).max()
@@ -296,9 +295,9 @@ def pluck(
 
 def accuracy(params: TyreParams, case: Case, config: TyreModelConfig, h: float) -> dict:
     """Modal accuracy of a case at its timestep (see the module docstring)."""
-    err = formulations.radial_errors(params, config)
-    zeta = formulations.radial_damping(params, config)
-    spec = formulations.spectrum(params, config)
+    err = bloch.radial_errors(params, config)
+    zeta = bloch.radial_damping(params, config)
+    spec = bloch.spectrum(params, config)
     n10 = min(10, config.m // 2)
     w10 = float(spec.radial_omega[n10])
     out = {
@@ -307,7 +306,7 @@ def accuracy(params: TyreParams, case: Case, config: TyreModelConfig, h: float) 
         "zeta_n10": float(zeta[-1]),
         "omega_max": spec.omega_max,
         "inertia_scale": spec.rotary_scale,
-        "h_stable_linear": formulations.stable_timestep(params, config),
+        "h_stable_linear": bloch.stable_timestep(params, config),
     }
     if case.integrator == "discrete":
         if config.m <= 128:
@@ -364,7 +363,7 @@ def bench_sim(args: argparse.Namespace) -> dict:
 
 def bench_sweep(args: argparse.Namespace) -> dict:
     """Sweep scaling: 8 default drops (pressure x drop height), 1 and 2 threads."""
-    drop = DropOptions(m=args.sweep_m, formulation=args.sweep_formulation)
+    drop = DropOptions(tyre=DROP_TYRE.replace(m=args.sweep_m, formulation=args.sweep_formulation))
     cases = sweep.grid(pressure=(165e3, 220e3, 275e3, 330e3), drop_height=(0.01, 0.02))
     options = sweep.SweepOptions(duration=args.sweep_duration)
     out = sweep.scaling(cases, drop, options, threads=(1, 2), repeat=args.sweep_repeat)
@@ -372,7 +371,7 @@ def bench_sweep(args: argparse.Namespace) -> dict:
     print(f"sweep: threads {out.nthread.tolist()} speed-up {np.round(out.speedup, 3).tolist()}")
     return {
         "m": args.sweep_m,
-        "formulation": drop.formulation,
+        "formulation": str(drop.tyre.formulation),
         "cases": len(cases),
         "duration": args.sweep_duration,
         "timestep": result.timestep,
@@ -494,8 +493,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--sweep-m", type=int, default=64, help="belt size of the sweep")
     parser.add_argument(
         "--sweep-formulation",
-        default=DropOptions.formulation,
-        help=f"formulation of the sweep's drops (default {DropOptions.formulation})",
+        default=str(DROP_TYRE.formulation),
+        help=f"formulation of the sweep's drops (default {DROP_TYRE.formulation})",
     )
     parser.add_argument("--sweep-duration", type=float, default=0.3, help="sweep drop [s]")
     parser.add_argument("--sweep-repeat", type=int, default=5, help="sweep timing repeats")

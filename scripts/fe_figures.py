@@ -33,12 +33,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from tyremjc import fe
-from tyremjc import plotting
-from tyremjc import reference
-from tyremjc.modeid import ModeTable
 from tyremjc.params import TyreParams
 from tyremjc.params import load_params
+from tyremjc.theory import fe
+from tyremjc.theory import ring as reference
+from tyremjc.theory.modeid import ModeTable
+from tyremjc.viz import plotting
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

@@ -32,13 +32,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tyremjc import inflation
-from tyremjc import modal
-from tyremjc import reference
-from tyremjc import sidewall
-from tyremjc.model import TyreModelConfig
-from tyremjc.model import build_model
+from tyremjc.analysis import modal
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.build.tyre import build_model
 from tyremjc.params import TyreParams
+from tyremjc.sim import inflation
+from tyremjc.theory import ring as reference
+from tyremjc.theory import sidewall
 
 PRESSURES = 220e3 * np.array([0.75, 0.875, 1.0, 1.125, 1.25])
 N_RADIAL = 11  # radial modes n = 0..10

@@ -18,8 +18,8 @@ import argparse
 import os
 from collections.abc import Sequence
 
-from tyremjc import mjcf_io
-from tyremjc.model import TyreModelConfig
+from tyremjc.build import mjcf_io
+from tyremjc.build.config import TyreModelConfig
 from tyremjc.params import TyreParams
 
 # name -> (configuration, one-line description)
@@ -60,7 +60,7 @@ The tyre parameters (SI, Table 1 of the paper) and the generator configuration a
 
     python -m mujoco.viewer --mjcf=models/{name}/scene.xml
 
-Joint coordinates are the polar node coordinates of `tyremjc.elements`: per node a radial
+Joint coordinates are the polar node coordinates of `tyremjc.theory.elements`: per node a radial
 slide, a tangential slide and (beam belts) a hinge about the axle (-y). Each belt element is
 a set of fixed tendons (one per positive eigenpair of its stiffness); the beam+string belt
 adds one string tendon per element; the sidewall is the slides' joint stiffness.
@@ -72,7 +72,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", default="models", help="output folder (default models)")
     args = parser.parse_args(argv)
     params = TyreParams()
-    from tyremjc.model import build_model
+    from tyremjc.build.tyre import build_model
 
     for name, (config, description) in MODELS.items():
         model = build_model(params, config)

@@ -20,10 +20,10 @@ import json
 import pathlib
 from collections.abc import Sequence
 
-from tyremjc import plotting
-from tyremjc import reference
 from tyremjc.params import TyreParams
 from tyremjc.params import load_params
+from tyremjc.theory import ring as reference
+from tyremjc.viz import plotting
 
 
 def _records(ordered: reference.OrderedModes) -> dict[str, list]:

@@ -25,10 +25,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tyremjc import plotting
-from tyremjc import reference
 from tyremjc.params import TyreParams
 from tyremjc.params import load_params
+from tyremjc.theory import ring as reference
+from tyremjc.viz import plotting
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -27,11 +27,11 @@ import numpy as np
 from scipy.optimize import brentq
 
 from tyremjc.params import TyreParams
-from tyremjc.sidewall import SidewallGeometry
-from tyremjc.sidewall import fit_force_polynomial
-from tyremjc.sidewall import radial_stiffness
-from tyremjc.sidewall import sidewall_force
-from tyremjc.sidewall import string_force
+from tyremjc.theory.sidewall import SidewallGeometry
+from tyremjc.theory.sidewall import fit_force_polynomial
+from tyremjc.theory.sidewall import radial_stiffness
+from tyremjc.theory.sidewall import sidewall_force
+from tyremjc.theory.sidewall import string_force
 
 PRESSURE_FACTORS = (0.75, 0.875, 1.0, 1.125, 1.25)
 FORCE_FIGURE = "fig11_sidewall_force.png"

@@ -28,10 +28,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tyremjc import reference
-from tyremjc import statics
 from tyremjc.params import TyreParams
 from tyremjc.params import load_params
+from tyremjc.sim import statics
+from tyremjc.theory import ring as reference
 
 
 def _figure(width: float, height: float):
@@ -254,7 +254,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     loads = np.arange(start, stop + 0.5 * step, step)
 
     curves = {
-        m: statics.load_deflection(params, loads, statics.StaticOptions(m=m)) for m in args.ms
+        m: statics.load_deflection(
+            params, loads, statics.StaticOptions(tyre=statics.STATIC_TYRE.replace(m=m))
+        )
+        for m in args.ms
     }
     plot_load_deflection(curves).savefig(out / "static_load_deflection.png", dpi=args.dpi)
 
@@ -286,7 +289,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         out / "static_point_load_check.png", dpi=args.dpi
     )
 
-    patch = statics.patch_vs_point(params, args.patch_load, statics.StaticOptions(m=args.patch_m))
+    patch = statics.patch_vs_point(
+        params,
+        args.patch_load,
+        statics.StaticOptions(tyre=statics.STATIC_TYRE.replace(m=args.patch_m)),
+    )
     plot_patch_vs_point(patch, args.patch_m, params.radius).savefig(
         out / "static_patch_vs_point.png", dpi=args.dpi
     )

@@ -27,12 +27,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from tyremjc import fe
-from tyremjc import modal
-from tyremjc import reference
-from tyremjc.model import TyreModelConfig
-from tyremjc.model import build_model
+from tyremjc.analysis import modal
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.build.tyre import build_model
 from tyremjc.params import TyreParams
+from tyremjc.theory import fe
+from tyremjc.theory import ring as reference
 
 BELTS = ("truss", "beam", "beamstring")
 TABLE_N = (0, 1, 2, 3, 4, 6, 8, 12, 16, 24, 32)

@@ -11,9 +11,9 @@ import pathlib
 
 import pytest
 
-from tyremjc import plotting
-from tyremjc import reference
 from tyremjc.params import TyreParams
+from tyremjc.theory import ring as reference
+from tyremjc.viz import plotting
 
 _SCRIPTS = pathlib.Path(__file__).resolve().parent.parent / "scripts"
 # Table 1 frequencies are quoted to 0.1 Hz (DESIGN.md).

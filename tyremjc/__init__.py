@@ -1,5 +1,13 @@
-"""tyremjc: flexible in-plane tyre models in MuJoCo, checked against the analytical ring."""
+"""tyremjc: flexible in-plane tyre models in MuJoCo, checked against the analytical ring.
 
+The package is layered (``docs/architecture.md``): :mod:`tyremjc.theory` (ring, elements,
+FE, no mujoco), :mod:`tyremjc.build` (configuration and the MuJoCo model),
+:mod:`tyremjc.analysis` (modes from MuJoCo's linearisation), :mod:`tyremjc.sim`
+(simulations), :mod:`tyremjc.viz` (renders and plots), :mod:`tyremjc.commands` (the CLI).
+The most used names are importable from here; the layers load on first use.
+"""
+
+import importlib as _importlib
 import os as _os
 from importlib import metadata as _metadata
 
@@ -10,9 +18,48 @@ _os.environ.setdefault("MUJOCO_GL", "egl")
 from tyremjc.params import TyreParams as TyreParams
 from tyremjc.params import from_paper_units as from_paper_units
 from tyremjc.params import load_params as load_params
-from tyremjc.reference import ring_modes as ring_modes
+from tyremjc.theory.ring import ring_modes as ring_modes
 
 try:
     __version__ = _metadata.version("tyremjc")
 except _metadata.PackageNotFoundError:  # running from a source tree
     __version__ = "0.0.0+unknown"
+
+# Names loaded on first use (so that ``import tyremjc`` does not import mujoco).
+_LAZY_NAMES = {
+    "TyreModelConfig": "tyremjc.build.config",
+    "Scene": "tyremjc.build.scene",
+    "build_model": "tyremjc.build.tyre",
+    "build_spec": "tyremjc.build.tyre",
+    "modal_analysis": "tyremjc.analysis.modal",
+    "DropOptions": "tyremjc.sim.drop",
+    "drop_test": "tyremjc.sim.drop",
+}
+# The modules of the flat layout before 0.2, by their old names (``from tyremjc import modal``).
+_MOVED_MODULES = {
+    "reference": "tyremjc.theory.ring",
+    "elements": "tyremjc.theory.elements",
+    "fe": "tyremjc.theory.fe",
+    "modeid": "tyremjc.theory.modeid",
+    "sidewall": "tyremjc.theory.sidewall",
+    "model": "tyremjc.build.tyre",
+    "mjcf_io": "tyremjc.build.mjcf_io",
+    "modal": "tyremjc.analysis.modal",
+    "colored_fd": "tyremjc.analysis.colored_fd",
+    "stepping": "tyremjc.sim.stepping",
+    "inflation": "tyremjc.sim.inflation",
+    "drop": "tyremjc.sim.drop",
+    "statics": "tyremjc.sim.statics",
+    "sweep": "tyremjc.sim.sweep",
+    "render": "tyremjc.viz.render",
+    "video": "tyremjc.viz.video",
+    "plotting": "tyremjc.viz.plotting",
+}
+
+
+def __getattr__(name: str) -> object:
+    if name in _LAZY_NAMES:
+        return getattr(_importlib.import_module(_LAZY_NAMES[name]), name)
+    if name in _MOVED_MODULES:
+        return _importlib.import_module(_MOVED_MODULES[name])
+    raise AttributeError(f"module 'tyremjc' has no attribute {name!r}")

@@ -15,7 +15,6 @@ __all__ = [
     "RIM_VERTICAL_JOINT",
     "element_tendon_name",
     "node_body_name",
-    "node_geom_name",
     "node_joint_name",
     "pretension_tendon_name",
     "string_tendon_name",
@@ -27,6 +26,9 @@ RIM_FREE_JOINT = "rim_free"
 RIM_VERTICAL_JOINT = "rim_vertical"
 RIM_SPIN_JOINT = "rim_spin"
 FLOOR = "floor"
+DRUM = "drum"
+DRUM_JOINT = "drum_spin"
+DRUM_GEOM = "drum_surface"
 CAMERA = "side"
 RIM_GEOM = "rim_disc"
 
@@ -43,11 +45,6 @@ def node_joint_name(i: int, kind: str) -> str:
     if kind not in JOINT_KINDS:
         raise ValueError(f"kind must be one of {JOINT_KINDS}, got {kind!r}.")
     return f"{node_body_name(i)}_{kind}"
-
-
-def node_geom_name(i: int) -> str:
-    """Visual/inertial geom of node i."""
-    return f"{node_body_name(i)}_geom"
 
 
 def tread_geom_name(i: int) -> str:

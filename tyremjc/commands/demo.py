@@ -46,14 +46,14 @@ def _done(start: float) -> float:
 
 def run(args: argparse.Namespace) -> int:
     """Runs the demo."""
-    from tyremjc import drop
-    from tyremjc import fe
-    from tyremjc import inflation
-    from tyremjc import modal
-    from tyremjc import reference
-    from tyremjc.model import TyreModelConfig
-    from tyremjc.model import build_model
+    from tyremjc.analysis import modal
+    from tyremjc.build.config import TyreModelConfig
+    from tyremjc.build.tyre import build_model
     from tyremjc.params import TyreParams
+    from tyremjc.sim import drop
+    from tyremjc.sim import inflation
+    from tyremjc.theory import fe
+    from tyremjc.theory import ring as reference
 
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -114,7 +114,9 @@ def run(args: argparse.Namespace) -> int:
 
     # 4. Drop.
     start = _step(4, "drop onto the ground (free rim, contact, gravity)")
-    drop_options = drop.DropOptions(m=args.m, qpos_interval=None if args.no_video else 2e-3)
+    drop_options = drop.DropOptions(
+        tyre=drop.DROP_TYRE.replace(m=args.m), qpos_interval=None if args.no_video else 2e-3
+    )
     dropped = drop.drop_test(params, drop_options, progress="drop")
     summary_drop = {
         "peak_force_n": dropped.peak_force,
@@ -142,9 +144,9 @@ def run(args: argparse.Namespace) -> int:
     if args.no_video:
         print("      skipped (--no-video)")
     else:
-        from tyremjc import render
-        from tyremjc import sim_videos
-        from tyremjc import video
+        from tyremjc.viz import render
+        from tyremjc.viz import sim_videos
+        from tyremjc.viz import video
 
         render.check_gl()
         picks = render.parse_modes("n0r,n1r,n2r,n3r,n4r,n5r,n0t,n1t", result.table)

@@ -2,30 +2,36 @@
 
 Prints a short summary, or with ``--json`` one JSON object whose keys include
 ``peak_force_n, max_deflection_m, static_deflection_m, contact_length_m, settled,
-sim_time_s, wall_time_s`` (see :meth:`tyremjc.drop.DropResult.summary`). ``--out DIR``
+sim_time_s, wall_time_s`` (see :meth:`tyremjc.sim.drop.DropResult.summary`). ``--out DIR``
 also writes the time series (NPZ and CSV), the summary and the parameters; ``--video PATH``
-renders the drop (needs :mod:`tyremjc.render`).
+renders the drop (needs :mod:`tyremjc.viz.render`).
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import pathlib
 import sys
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from tyremjc import drop
+from tyremjc.build.config import RimParams
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
-from tyremjc.drop import DropOptions
+from tyremjc.sim import drop
+from tyremjc.sim.drop import DROP_TYRE
+from tyremjc.sim.drop import DropOptions
 
 
 class _FloatOption(NamedTuple):
-    """A float option whose default is a :class:`~tyremjc.drop.DropOptions` field."""
+    """A float option whose default is a field of :class:`~tyremjc.sim.drop.DropOptions`.
+
+    ``field`` is a dotted path from the options, e.g. ``tyre.rim_params.mass``.
+    """
 
     flag: str
     field: str
@@ -35,15 +41,21 @@ class _FloatOption(NamedTuple):
 
 _RIM_OPTIONS = (
     _FloatOption("--height", "height", "tread clearance above the floor at release [m]"),
-    _FloatOption("--rim-mass", "rim_mass", "rim mass [kg]"),
-    _FloatOption("--rim-inertia", "rim_inertia", "rim inertia about the axle [kg m^2]"),
+    _FloatOption("--rim-mass", "tyre.rim_params.mass", "rim mass [kg]"),
+    _FloatOption("--rim-inertia", "tyre.rim_params.inertia", "rim inertia about the axle [kg m^2]"),
     _FloatOption("--load-n", "axle_load", "extra constant downward axle load [N]", "g"),
 )
 _RUN_OPTIONS = (
     _FloatOption("--duration", "duration", "simulated time limit [s]"),
-    _FloatOption("--sidewall-damping", "sidewall_damping", "sidewall damping [N s/m^2]", "g"),
-    _FloatOption("--damping", "damping", "stiffness-proportional damping beta [s]", "g"),
+    _FloatOption("--sidewall-damping", "tyre.sidewall_damping", "sidewall damping [N s/m^2]", "g"),
+    _FloatOption("--damping", "tyre.damping", "stiffness-proportional damping beta [s]", "g"),
 )
+
+
+def _field(obj: object, path: str) -> object:
+    for name in path.split("."):
+        obj = getattr(obj, name)
+    return obj
 
 
 def _add_float_options(
@@ -51,7 +63,7 @@ def _add_float_options(
 ) -> None:
     """Adds each option, its default (also quoted in its help) taken from ``defaults``."""
     for option in options:
-        default = getattr(defaults, option.field)
+        default = _field(defaults, option.field)
         parser.add_argument(
             option.flag,
             type=float,
@@ -74,10 +86,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--mount",
         choices=("free", "rig"),
-        default=d.mount.value,
+        default=d.tyre.rim.value,
         help="rim mount: free joint or vertical rig (default free)",
     )
-    add_belt_arguments(p, belt=d.belt.value, m=d.m)
+    add_belt_arguments(p, belt=d.tyre.belt.value, m=d.tyre.m)
     add_params_argument(p)
     _add_float_options(p, d, _RUN_OPTIONS)
     p.add_argument(
@@ -96,10 +108,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--formulation",
-        default=DropOptions.formulation,
-        help="belt formulation of tyremjc.formulations: sms (exact stiffness, selective mass "
-        "scaling), exact (the FE twin, the reference), fast = inextensible+relrot+jointdamp, "
-        f"... (default {DropOptions.formulation})",
+        default=str(d.tyre.formulation),
+        help="belt formulation (docs/performance.md): sms (exact stiffness, selective mass "
+        "scaling), exact (the FE twin, the reference), inextensible, fast (experimental) "
+        f"... (default {d.tyre.formulation})",
     )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--out", metavar="DIR", default=None, help="write time series and summary")
@@ -115,7 +127,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def _render_module():
     """Returns tyremjc.render, or raises ValueError if video rendering is not available."""
     try:
-        from tyremjc import render
+        render = importlib.import_module("tyremjc.viz.render")
     except ImportError as e:
         raise ValueError(
             f"video rendering is not available (tyremjc.render cannot be imported: {e}); "
@@ -131,7 +143,7 @@ def _render_module():
 
 
 def options_from_args(args: argparse.Namespace) -> DropOptions:
-    """The :class:`tyremjc.drop.DropOptions` of the command line."""
+    """The :class:`tyremjc.sim.drop.DropOptions` of the command line."""
     qpos_interval = None
     if args.video:
         if not args.video_fps > 0:
@@ -139,28 +151,31 @@ def options_from_args(args: argparse.Namespace) -> DropOptions:
         if not args.video_speed > 0:
             raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
         qpos_interval = args.video_speed / args.video_fps
-    return DropOptions(
-        height=args.height,
-        rim_mass=args.rim_mass,
-        rim_inertia=args.rim_inertia,
-        axle_load=args.load_n,
-        mount=args.mount,
+    tyre = DROP_TYRE.replace(
+        rim=args.mount,
         belt=args.belt,
         m=args.m,
-        duration=args.duration,
         sidewall_damping=args.sidewall_damping,
         damping=args.damping,
         timestep=args.timestep,
-        qpos_interval=qpos_interval,
         formulation=args.formulation,
+        rim_params=RimParams(mass=args.rim_mass, inertia=args.rim_inertia),
+    )
+    return DropOptions(
+        tyre=tyre,
+        height=args.height,
+        axle_load=args.load_n,
+        duration=args.duration,
+        qpos_interval=qpos_interval,
     )
 
 
 def file_stem(options: DropOptions) -> str:
     """Deterministic output name encoding the inputs, e.g. ``drop_beamstring_m64_free_...``."""
     return (
-        f"drop_{options.belt.value}_m{options.m}_{options.mount.value}"
-        f"_h{options.height * 1e3:g}mm_rim{options.rim_mass:g}kg_load{options.axle_load:g}N"
+        f"drop_{options.tyre.belt.value}_m{options.tyre.m}_{options.mount.value}"
+        f"_h{options.height * 1e3:g}mm_rim{options.tyre.rim_params.mass:g}kg"
+        f"_load{options.axle_load:g}N"
     )
 
 
@@ -184,9 +199,8 @@ def run(args: argparse.Namespace) -> int:
         (out / "params.json").write_text(json.dumps(params.to_dict(), indent=2) + "\n")
         summary["out"] = str(out)
     if render is not None:
-        model = drop.drop_model(params, options)
         frames = render.render_trajectory(
-            model, result.qpos, result.qpos_time, args.video_fps, args.video_speed
+            result.model, result.qpos, result.qpos_time, args.video_fps, args.video_speed
         )
         render.write_video(args.video, frames, args.video_fps)
         summary["video"] = str(args.video)
@@ -194,8 +208,9 @@ def run(args: argparse.Namespace) -> int:
         print_json(summary)
         return 0
     print(
-        f"drop: {options.belt.value}, m = {options.m}, {options.mount.value} rim "
-        f"{options.rim_mass:g} kg + {options.axle_load:g} N from {options.height * 1e3:g} mm"
+        f"drop: {options.tyre.belt.value}, m = {options.tyre.m}, {options.mount.value} rim "
+        f"{options.tyre.rim_params.mass:g} kg + {options.axle_load:g} N from "
+        f"{options.height * 1e3:g} mm"
     )
     rows = [
         ("peak ground force", f"{result.peak_force:.1f} N"),

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import os
 
-from tyremjc import mjcf_io
 from tyremjc import model as tyre_model
+from tyremjc.build import mjcf_io
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import argparse
 
-from tyremjc import inflation
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
-from tyremjc.sidewall import SidewallGeometry
+from tyremjc.sim import inflation
+from tyremjc.theory.sidewall import SidewallGeometry
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -1,51 +1,36 @@
 """``tyremjc modes``: identified modes of a discretised belt, as a table or JSON.
 
 Each mode gets its frequency, modal number n, modal group, radial fraction and the
-frequency of the analytical ring mode of the same n and group (:mod:`tyremjc.modeid`).
-
-The ``--method`` computing the modes is looked up in a registry: ``fe`` (the finite-element
-belt of :mod:`tyremjc.fe`) is built in; the MuJoCo modal analyses (``transition``,
-``inverse``) plug in with :func:`register_method`, e.g. from their own module::
-
-    from tyremjc.commands import modes
-
-    def _run_transition(args, params, belt, m):
-        table = ...  # a tyremjc.modeid.ModeTable
-        return modes.MethodResult(table=table, info={"eps": args.eps})
-
-    modes.register_method("transition", _run_transition, help="MuJoCo mjd_transitionFD")
-
-and add the module to :data:`AUTOLOAD_MODULES` so that it is imported (lazily, only when
-that method is asked for).
+frequency of the analytical ring mode of the same n and group (:mod:`tyremjc.theory.modeid`).
+``--method fe`` solves the finite-element belt (:mod:`tyremjc.theory.fe`, no mujoco);
+``transition`` and ``inverse`` build the MuJoCo tyre and linearise it
+(:mod:`tyremjc.commands._mujoco_modes`, imported only for them).
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import importlib
-from collections.abc import Callable
 from collections.abc import Mapping
 from typing import Any
 
-from tyremjc import elements
-from tyremjc import fe
-from tyremjc import modeid
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
-from tyremjc.elements import Belt
 from tyremjc.params import TyreParams
+from tyremjc.theory import elements
+from tyremjc.theory import fe
+from tyremjc.theory import modeid
+from tyremjc.theory.elements import Belt
 
-__all__ = [
-    "AUTOLOAD_MODULES",
-    "MethodResult",
-    "PLANNED_METHODS",
-    "add_parser",
-    "available_methods",
-    "register_method",
-    "run",
-]
+__all__ = ["METHODS", "MethodResult", "add_parser", "run"]
+
+#: The ``--method`` choices and what each computes.
+METHODS = {
+    "fe": "finite-element belt (tyremjc.theory.fe), paper section 4",
+    "transition": "generated MuJoCo tyre, mjd_transitionFD (centred differences)",
+    "inverse": "generated MuJoCo tyre, stiffness from mjd_inverseFD and mass from mj_fullM",
+}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -63,58 +48,8 @@ class MethodResult:
     info: Mapping[str, Any] = dataclasses.field(default_factory=dict)
 
 
-MethodFunc = Callable[[argparse.Namespace, TyreParams, Belt, int], MethodResult]
-
-_RESERVED_KEYS = frozenset({"modes", "belt", "m", "method", "params"})
-_METHODS: dict[str, tuple[MethodFunc, str]] = {}
-
-# Methods announced but not built yet: a clear error instead of "unknown".
-PLANNED_METHODS: dict[str, str] = {}
-# Modules that register methods; imported on first need, so that `fe` never pays for
-# importing mujoco. Example entry: {"transition": "tyremjc.modal"}.
-AUTOLOAD_MODULES: dict[str, str] = {
-    "transition": "tyremjc.commands._mujoco_modes",
-    "inverse": "tyremjc.commands._mujoco_modes",
-}
-
-
-def register_method(name: str, func: MethodFunc, *, help: str) -> None:  # noqa: A002
-    """Makes ``--method NAME`` available.
-
-    Args:
-        name: The method name on the command line.
-        func: ``func(args, params, belt, m) -> MethodResult``; ``belt`` and ``m`` are
-            already validated, ``args`` holds every option of the command.
-        help: One line for ``tyremjc modes --help``.
-
-    Raises:
-        ValueError: If the name is already registered.
-    """
-    if name in _METHODS:
-        raise ValueError(f"method {name!r} is already registered.")
-    _METHODS[name] = (func, help)
-
-
-def available_methods() -> list[str]:
-    """Names of the registered methods."""
-    return sorted(_METHODS)
-
-
-def _lookup(name: str) -> MethodFunc:
-    if name not in _METHODS and name in AUTOLOAD_MODULES:
-        importlib.import_module(AUTOLOAD_MODULES[name])
-    if name in _METHODS:
-        return _METHODS[name][0]
-    if name in PLANNED_METHODS:
-        raise ValueError(
-            f"method {name!r} ({PLANNED_METHODS[name]}) is not available yet; "
-            f"available methods: {available_methods()}."
-        )
-    raise ValueError(f"method must be one of {available_methods()}, got {name!r}.")
-
-
 def _run_fe(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) -> MethodResult:
-    if args.formulation != "exact":
+    if str(args.formulation).strip().lower() != "exact":
         raise ValueError(
             f"--formulation {args.formulation} is a MuJoCo model option: use --method "
             "transition (the finite-element belt of --method fe is the exact one)."
@@ -133,7 +68,16 @@ def _run_fe(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) ->
     )
 
 
-register_method("fe", _run_fe, help="finite-element belt (tyremjc.fe), paper section 4")
+def _run_method(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) -> MethodResult:
+    if args.method not in METHODS:
+        raise ValueError(f"--method must be one of {list(METHODS)}, got {args.method!r}.")
+    if args.method == "fe":
+        return _run_fe(args, params, belt, m)
+    # The MuJoCo methods import mujoco: only when asked for.
+    from tyremjc.commands import _mujoco_modes
+
+    table, info = _mujoco_modes.run(args.method, args, params, belt, m)
+    return MethodResult(table=table, info=info)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -161,13 +105,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=64,
         help="number of belt elements, even, >= 8 (default 64)",
     )
-    known = sorted(set(_METHODS) | set(AUTOLOAD_MODULES))
-    planned = [name for name in PLANNED_METHODS if name not in known]
     p.add_argument(
         "--method",
         default="fe",
-        help=f"how the modes are computed: {', '.join(known)} (default fe)"
-        + (f"; planned: {', '.join(planned)}" if planned else ""),
+        help="how the modes are computed: "
+        + "; ".join(f"{name}: {what}" for name, what in METHODS.items())
+        + " (default fe)",
     )
     p.add_argument(
         "--mass",
@@ -199,8 +142,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--formulation",
         default="exact",
-        help="transition, inverse: belt formulation of the generated model (tyremjc."
-        "formulations, e.g. sms or fast; default exact); the inverse method refuses those "
+        help="transition, inverse: belt formulation of the generated model "
+        "(docs/performance.md, e.g. sms; default exact); the inverse method refuses those "
         "with constraints",
     )
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
@@ -216,13 +159,9 @@ def run(args: argparse.Namespace) -> int:
     belt = Belt.parse(args.belt)
     m = elements.validate_m(args.m)
     modeid.Grouping.parse(args.grouping)
-    func = _lookup(args.method)
     params = params_from_args(args)
-    result = func(args, params, belt, m)
+    result = _run_method(args, params, belt, m)
     table = result.table
-    clash = _RESERVED_KEYS.intersection(result.info)
-    if clash:
-        raise ValueError(f"method {args.method!r} returned reserved info keys {sorted(clash)}.")
     records = table.to_records()
     if args.json:
         out: dict[str, Any] = {"belt": belt.value, "m": m, "method": args.method}

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 
+from tyremjc.build.config import RimParams
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
@@ -73,9 +74,9 @@ def _output(args: argparse.Namespace, stem: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
-    from tyremjc import render
-    from tyremjc import sim_videos
-    from tyremjc import video
+    from tyremjc.viz import render
+    from tyremjc.viz import sim_videos
+    from tyremjc.viz import video
 
     settings = sim_videos.VideoSettings(
         width=args.width, height=args.height_px, fps=args.fps, video_seconds=args.seconds
@@ -87,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
         return 4
     params = params_from_args(args)
     if args.what == "inflate":
-        from tyremjc import inflation
+        from tyremjc.sim import inflation
 
         if not args.pressure_kpa > 0:
             raise ValueError(f"--pressure-kpa must be > 0, got {args.pressure_kpa!r}.")
@@ -108,14 +109,17 @@ def run(args: argparse.Namespace) -> int:
             f"{result.settle_time_s * 1e3:.2f} ms"
         )
     else:
-        from tyremjc import drop
+        from tyremjc.sim import drop
 
-        options = drop.DropOptions(
-            height=args.height,
-            rim_mass=args.rim_mass,
-            axle_load=args.load_n,
+        tyre = drop.DROP_TYRE.replace(
             belt=args.belt,
             m=args.m,
+            rim_params=RimParams(mass=args.rim_mass),
+        )
+        options = drop.DropOptions(
+            tyre=tyre,
+            height=args.height,
+            axle_load=args.load_n,
             duration=args.duration,
             qpos_interval=args.duration / (args.fps * args.seconds),
         )

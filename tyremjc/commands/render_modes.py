@@ -1,10 +1,10 @@
 """``tyremjc render-modes``: animations of a tyre's natural modes, as MP4, GIF or PNG.
 
-The modes of the MuJoCo tyre on a fixed rim (:func:`tyremjc.modal.modal_analysis`) are
+The modes of the MuJoCo tyre on a fixed rim (:func:`tyremjc.analysis.modal.modal_analysis`) are
 animated as ``q = q0 + A sin(2 pi t / T) phi_k``: the amplitude ``A`` is exaggerated
 (``--amplitude``, a fraction of the belt radius R, for the largest belt displacement) and the
 time slowed (``--period`` seconds of video per cycle, whatever the frequency); both are
-written on the frames (:mod:`tyremjc.render`).
+written on the frames (:mod:`tyremjc.viz.render`).
 
 ``--modes`` selects modes by comma-separated items: ``k`` (1-based index in frequency
 order), ``a-b`` (inclusive range), or ``n<N><g>`` for the lowest mode of modal number N in
@@ -121,10 +121,10 @@ def _output_path(args: argparse.Namespace, name_for: object) -> pathlib.Path:
 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
-    from tyremjc import render
-    from tyremjc.modal import modal_analysis
-    from tyremjc.model import TyreModelConfig
-    from tyremjc.model import build_model
+    from tyremjc.analysis.modal import modal_analysis
+    from tyremjc.build.config import TyreModelConfig
+    from tyremjc.build.tyre import build_model
+    from tyremjc.viz import render
 
     params = params_from_args(args)
     config = TyreModelConfig(belt=args.belt, m=args.m)

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 
-from tyremjc import reference
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.theory import ring as reference
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

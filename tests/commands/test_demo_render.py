@@ -1,0 +1,64 @@
+"""`tyremjc demo` and `tyremjc render {inflate,drop}` from the command line."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+import pytest
+
+from tyremjc import cli
+from tyremjc.viz import render
+from tyremjc.viz import video
+
+
+@pytest.fixture(scope="module")
+def gl():
+    try:
+        return render.check_gl()
+    except render.GLUnavailableError as e:
+        pytest.skip(str(e))
+
+
+# 0.4 s of video at 20 fps, 96 x 64 pixels: 9 frames.
+_SMALL_VIDEO = ("--seconds", "0.4", "--width", "96", "--height-px", "64", "--fps", "20")
+
+
+def _render_argv(what: str, path: pathlib.Path, *options: str) -> list[str]:
+    """``tyremjc render WHAT -m 16 OPTIONS`` writing the small video to ``path``."""
+    return ["render", what, "-m", "16", *options, *_SMALL_VIDEO, "-o", str(path)]
+
+
+@pytest.mark.render
+def test_render_inflate_writes_a_decodable_video(gl, tmp_path, capsys):
+    path = tmp_path / "inflate.gif"
+    assert cli.main(_render_argv("inflate", path)) == 0
+    frames = video.read_video(path, size=(96, 64))
+    assert len(frames) == 9  # 0.4 s at 20 fps, both ends of the simulated span
+    assert frames.std() > 5  # not blank
+    assert "wrote" in capsys.readouterr().out
+
+
+@pytest.mark.render
+def test_render_drop_writes_a_decodable_video(gl, tmp_path):
+    path = tmp_path / "drop.mp4"
+    assert cli.main(_render_argv("drop", path, "--duration", "0.1")) == 0
+    assert len(video.read_video(path, size=(96, 64))) == 9
+
+
+def test_render_bad_input(capsys):
+    assert cli.main(["render", "inflate", "--pressure-kpa", "-1", "-o", "x.mp4"]) in (2, 4)
+    assert cli.main(["render", "inflate", "-m", "16", "-o", "x.avi"]) in (2, 4)
+
+
+@pytest.mark.slow
+@pytest.mark.render
+def test_demo_end_to_end(gl, tmp_path, capsys):
+    assert cli.main(["demo", "-m", "16", "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["modes"]["max_rel_diff_fe_lumped"] < 1e-9
+    assert summary["drop"]["peak_force_n"] > 0
+    assert 0.8 < summary["inflation"]["radial_stiffness"] / 1.929e6 < 1.0
+    for name in ("modes.mp4", "inflation.mp4", "drop.mp4", "ring.json", "drop.json"):
+        assert (tmp_path / name).stat().st_size > 100
+    assert len(video.read_video(tmp_path / "modes.mp4")) == 60

@@ -1,0 +1,251 @@
+"""What the generator builds: rim mount, tread, rim and the tyre model configuration.
+
+Plain frozen dataclasses with units in their field docs, validated once on construction
+(:class:`TyreModelConfig` parses its formulation into a
+:class:`~tyremjc.build.formulation.Formulation` and its scene into a
+:class:`~tyremjc.build.scene.Scene`). The builder is :mod:`tyremjc.build.tyre`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+
+from tyremjc._enums import ChoiceEnum
+from tyremjc.build.formulation import Formulation
+from tyremjc.build.formulation import parse_formulation
+from tyremjc.build.scene import Scene
+from tyremjc.theory import elements
+from tyremjc.theory.elements import Belt
+
+__all__ = [
+    "Integrator",
+    "Pretension",
+    "RimMount",
+    "RimParams",
+    "TreadParams",
+    "TyreModelConfig",
+]
+
+
+class RimMount(ChoiceEnum):
+    """How the rim is held (the ``--rim`` choice)."""
+
+    FIXED = "fixed"
+    FREE = "free"
+    RIG = "rig"
+
+    @classmethod
+    def label(cls) -> str:
+        """The parameter name in error messages."""
+        return "rim"
+
+
+class Pretension(ChoiceEnum):
+    """How the belt carries the inflation pretension (the ``--pretension`` choice).
+
+    ``string``: the paper's string element (eq. B3), stiffness T/l on the normal
+    displacements, T = P R b; not rotation-invariant (section 3.3): it stiffens the rigid
+    rotation. ``inflated``: chords under the tension that balances a follower pressure
+    load, both linearised about the inflated state
+    (:func:`tyremjc.theory.elements.polar_inflated_pretension_stiffness`); rotation-invariant.
+    ``none``: no pretension.
+    """
+
+    STRING = "string"
+    INFLATED = "inflated"
+    NONE = "none"
+
+
+class Integrator(ChoiceEnum):
+    """MuJoCo integrators that the generator may select."""
+
+    EULER = "euler"
+    IMPLICIT = "implicit"
+    IMPLICITFAST = "implicitfast"
+    DISCRETE = "discrete"
+
+    @property
+    def mjt(self) -> mujoco.mjtIntegrator:
+        """The MuJoCo enum value."""
+        return getattr(mujoco.mjtIntegrator, f"mjINT_{self.name}")
+
+
+def _check_positive(obj: object, *fields_: str, prefix: str = "") -> None:
+    for name in fields_:
+        value = getattr(obj, name)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise TypeError(f"{prefix}{name} must be a real number, got {value!r}.")
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{prefix}{name} must be in (0, inf), got {value!r}.")
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class TreadParams:
+    """Tread contact geometry and contact law (MuJoCo solref/solimp).
+
+    The defaults make a stiff (0.5 ms time constant), critically damped contact with a
+    smooth onset: impedance 0.01 at zero penetration rising to 0.95 at 0.3 mm (about 0.2 mm
+    of penetration at rest under 2 kN). With MuJoCo's default onset of 0.9 the capsule ends
+    of the nodes beside the contact patch made and broke contact every few steps and fed a
+    3-10 kHz limit cycle of the node rotations (whose rotary inertia rho I ds is tiny) that
+    never came to rest. The tread geoms have ``priority = 1``, so this law is used as given
+    rather than mixed with the floor's defaults (mixing made a 2 ms time constant act as
+    11 ms).
+
+    Attributes:
+        radius: Tread capsule radius, from the belt centreline to the ground contact [m].
+        timeconst: Contact time constant, solref[0] [s]; MuJoCo needs >= 2 timesteps.
+        dampratio: Contact damping ratio, solref[1] [-].
+        impedance_min: solimp[0], impedance at zero penetration, in (0, 1) [-].
+        impedance_max: solimp[1], impedance at ``impedance_width`` penetration [-].
+        impedance_width: solimp[2], penetration over which impedance rises [m].
+        friction: Sliding friction coefficient [-].
+    """
+
+    radius: float = 0.01
+    timeconst: float = 5e-4
+    dampratio: float = 1.0
+    impedance_min: float = 0.01
+    impedance_max: float = 0.95
+    impedance_width: float = 3e-4
+    friction: float = 1.0
+
+    def __post_init__(self) -> None:
+        """Validates the contact parameters."""
+        _check_positive(self, "radius", "timeconst", "dampratio", "impedance_width", "friction")
+        for name in ("impedance_min", "impedance_max"):
+            value = getattr(self, name)
+            if not 0 < value < 1:
+                raise ValueError(f"{name} must be in (0, 1), got {value!r}.")
+        if self.impedance_min > self.impedance_max:
+            raise ValueError(
+                f"impedance_min ({self.impedance_min}) must be <= impedance_max "
+                f"({self.impedance_max})."
+            )
+
+    @property
+    def solref(self) -> tuple[float, float]:
+        """MuJoCo solref (timeconst, dampratio)."""
+        return (self.timeconst, self.dampratio)
+
+    @property
+    def solimp(self) -> tuple[float, float, float]:
+        """MuJoCo solimp (dmin, dmax, width)."""
+        return (self.impedance_min, self.impedance_max, self.impedance_width)
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class RimParams:
+    """The rigid wheel (rim and hub).
+
+    Attributes:
+        mass: Rim mass [kg].
+        inertia: Rim moment of inertia about the axle [kg m^2].
+        radius: Rim radius, for visuals (the 15 in wheel of section 5) [m].
+    """
+
+    mass: float = 10.0
+    inertia: float = 0.25
+    radius: float = 0.1905
+
+    def __post_init__(self) -> None:
+        """Validates the rim parameters."""
+        _check_positive(self, "mass", "inertia", "radius", prefix="rim_")
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class TyreModelConfig:
+    """What the generator builds, besides the tyre parameters.
+
+    Attributes:
+        belt: Belt discretisation.
+        m: Number of belt elements, even, >= 8 [-].
+        rim: Rim mounting.
+        contact: Whether the tread collides with the floor [-].
+        foundation: Whether the sidewall springs are present [-] (False for rigid-mode
+            checks).
+        damping: Stiffness-proportional damping coefficient beta, C = beta K [s], as joint
+            and tendon damping. Tendon damping is explicit in MuJoCo, so beta shortens the
+            automatic timestep; it damps the high modes, hardly the low ones.
+        sidewall_damping: Sidewall damping per circumferential length c [N s/m^2], as
+            joint damping c ds on the radial and tangential slides (implicit in MuJoCo);
+            this is what damps the low modes of a drop.
+        timestep: Simulation timestep [s]; None picks half the explicit stability limit
+            1 / omega_max (from a Gershgorin bound).
+        integrator: MuJoCo integrator.
+        tread: Tread contact parameters.
+        rim_params: Rim mass, inertia and radius.
+        height: Axle height above the floor at the reference pose [m]; None puts the tread
+            just clear of the floor (1 mm).
+        gravity: Gravitational acceleration (downward, along -z) [m/s^2].
+        scene: The ground and what lies on it (floor, drum, cleats, road profile), with
+            light, camera and rendering settings; True is the default :class:`Scene` (a
+            floor), False or None none (a bare tyre).
+        pretension: How the belt carries the inflation pretension; None is ``string``
+            for the beam+string belt and ``none`` for the others.
+        formulation: ``exact`` (the lumped FE twin, stiffness explicit) or a faster
+            formulation (:mod:`tyremjc.build.formulation`), which rewrites the built spec
+            and sets its own automatic timestep; a string is parsed once, here.
+    """
+
+    belt: Belt = Belt.BEAMSTRING
+    m: int = 64
+    rim: RimMount = RimMount.FIXED
+    contact: bool = False
+    foundation: bool = True
+    damping: float = 0.0
+    sidewall_damping: float = 0.0
+    timestep: float | None = None
+    integrator: Integrator = Integrator.IMPLICITFAST
+    tread: TreadParams = dataclasses.field(default_factory=TreadParams)
+    rim_params: RimParams = dataclasses.field(default_factory=RimParams)
+    height: float | None = None
+    gravity: float = 9.81
+    scene: Scene | None = dataclasses.field(default_factory=Scene)
+    pretension: Pretension | None = None
+    formulation: Formulation = dataclasses.field(default_factory=Formulation)
+
+    def __post_init__(self) -> None:
+        """Normalises enum fields given as strings and validates the rest."""
+        object.__setattr__(self, "belt", Belt.parse(self.belt))
+        object.__setattr__(self, "rim", RimMount.parse(self.rim))
+        object.__setattr__(self, "integrator", Integrator.parse(self.integrator))
+        if self.pretension is None:
+            default = Pretension.STRING if self.belt is Belt.BEAMSTRING else Pretension.NONE
+            object.__setattr__(self, "pretension", default)
+        object.__setattr__(self, "pretension", Pretension.parse(self.pretension))
+        object.__setattr__(self, "formulation", parse_formulation(self.formulation))
+        if self.scene is True:
+            object.__setattr__(self, "scene", Scene())
+        elif self.scene is False:
+            object.__setattr__(self, "scene", None)
+        elif self.scene is not None and not isinstance(self.scene, Scene):
+            raise TypeError(f"scene must be a Scene, True, False or None, got {self.scene!r}.")
+        elements.validate_m(self.m)
+        if not isinstance(self.tread, TreadParams):
+            raise TypeError(f"tread must be a TreadParams, got {self.tread!r}.")
+        if not isinstance(self.rim_params, RimParams):
+            raise TypeError(f"rim_params must be a RimParams, got {self.rim_params!r}.")
+        for name in ("damping", "sidewall_damping"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be in [0, inf), got {value!r}.")
+        if self.timestep is not None:
+            _check_positive(self, "timestep")
+            if self.contact and self.tread.timeconst < 2 * self.timestep:
+                raise ValueError(
+                    f"tread.timeconst ({self.tread.timeconst:g} s) must be >= 2 timesteps "
+                    f"(timestep {self.timestep:g} s): MuJoCo would stiffen the contact "
+                    "silently."
+                )
+        if self.height is not None and not math.isfinite(self.height):
+            raise ValueError(f"height must be finite, got {self.height!r}.")
+        if not (math.isfinite(self.gravity) and self.gravity >= 0):
+            raise ValueError(f"gravity must be in [0, inf), got {self.gravity!r}.")
+
+    def replace(self, **changes: object) -> TyreModelConfig:
+        """Returns a copy with some fields changed."""
+        return dataclasses.replace(self, **changes)
