@@ -1,7 +1,7 @@
 """Finite-element belts against the analytical ring: the paper's figs. 5-10.
 
 All with the paper's consistent mass (``--mass lumped`` for the MuJoCo model's twin) and
-the Bloch solver of tyremjc.fe (exact modal numbers; tests/test_fe.py checks it against a
+the Bloch solver of tyremjc.fe (exact modal numbers; tests/theory/test_fe.py checks it against a
 dense solve). Writes, under --out:
 
   fig5_fe_frequency_order.png     modal number vs frequency order, truss and beam (m=32)

@@ -2,7 +2,7 @@
 
 Each model is a Menagerie-style folder: tyre.xml (the tyre, full-precision numbers),
 scene.xml (includes tyre.xml; floor, light, camera), params.json (the tyre parameters and
-the generator configuration) and README.md. tests/test_models_dir.py regenerates them and
+the generator configuration) and README.md. tests/build/test_models_dir.py regenerates them and
 compares with what is committed, so a change of the generator shows up as a diff.
 
 Usage:

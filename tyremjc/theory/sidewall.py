@@ -117,7 +117,7 @@ _PI_LO = 1.2246467991473532e-16
 # x = omega = pi/4 separates the two formulations; sinc(pi/4) = 2 sqrt(2) / pi.
 _SPLIT_RATIO = 2.0 * math.sqrt(2.0) / math.pi
 # Newton steps (monotone, from a lower bound). 3 and 6 steps reach rounding level over the
-# whole interval (the equations are scale free; tests/test_sidewall.py checks it against a
+# whole interval (the equations are scale free; tests/theory/test_sidewall.py checks it against a
 # 60-digit reference); one spare step each.
 _N_NEWTON_STRAIGHT = 4
 _N_NEWTON_SEMICIRCLE = 7
