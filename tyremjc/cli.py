@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -19,6 +20,7 @@ from tyremjc.errors import SimulationDivergedError
 COMMANDS = (
     "ring",
     "modes",
+    "frf",
     "generate",
     "inflate",
     "drop",
@@ -39,13 +41,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"tyremjc {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMANDS:
-        try:
-            module = importlib.import_module(f"tyremjc.commands.{name}")
-        except ModuleNotFoundError as e:
-            if e.name == f"tyremjc.commands.{name}":
-                continue  # not built yet
-            raise
-        module.add_parser(sub)
+        importlib.import_module(f"tyremjc.commands.{name}").add_parser(sub)
     return parser
 
 
@@ -55,8 +51,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.run(args) or 0)
-    except (ValueError, TypeError, FileNotFoundError, IsADirectoryError) as e:
+    except BrokenPipeError:
+        # The reader went away (``tyremjc ring | head``): stop quietly, as Unix tools do.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+    except (ValueError, TypeError, OSError) as e:
         print(f"tyremjc {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(
+            f"tyremjc {args.command}: error: out of memory; use a smaller problem (-m, --n-max).",
+            file=sys.stderr,
+        )
         return 2
     except (SimulationDivergedError, EquilibriumNotReachedError) as e:
         print(f"tyremjc {args.command}: simulation failed: {e}", file=sys.stderr)

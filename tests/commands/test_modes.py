@@ -11,7 +11,10 @@ from tyremjc import cli
 from tyremjc.params import TyreParams
 from tyremjc.theory import fe
 
+# The keys of 0.1, and the two the spinning tyre added (at rest: freq_fixed_hz = freq_hz,
+# direction "none").
 RECORD_KEYS = {"freq_hz", "n", "group", "radial_fraction", "ring_freq_hz"}
+RECORD_KEYS |= {"freq_fixed_hz", "direction"}
 
 
 def _json(capsys, argv):
@@ -115,7 +118,7 @@ def test_mujoco_methods_equal_the_lumped_fe_twin(capsys, method):
     assert len(got) == 48
     np.testing.assert_allclose(got, twin.freq_hz, rtol=1e-6)
     assert [rec["n"] for rec in out["modes"]] == twin.table.n.tolist()
-    assert set(out["modes"][0]) == {"freq_hz", "n", "group", "radial_fraction", "ring_freq_hz"}
+    assert set(out["modes"][0]) == RECORD_KEYS
     assert out["method"] == method and out["mass"] == "lumped"
 
 

@@ -175,13 +175,19 @@ class _Disabled:
         opt.disableflags, opt.integrator, opt.tolerance = self.saved
 
 
-def _data_at(model: mujoco.MjModel, qpos: np.ndarray | None) -> mujoco.MjData:
+def _data_at(
+    model: mujoco.MjModel, qpos: np.ndarray | None, qvel: np.ndarray | None = None
+) -> mujoco.MjData:
     data = mujoco.MjData(model)
-    if qpos is not None:
-        qpos = np.asarray(qpos, dtype=float)
-        if qpos.shape != (model.nq,):
-            raise ValueError(f"qpos must have shape ({model.nq},), got {qpos.shape}.")
-        data.qpos[:] = qpos
+    for name, value, size, target in (
+        ("qpos", qpos, model.nq, data.qpos),
+        ("qvel", qvel, model.nv, data.qvel),
+    ):
+        if value is not None:
+            value = np.asarray(value, dtype=float)
+            if value.shape != (size,):
+                raise ValueError(f"{name} must have shape ({size},), got {value.shape}.")
+            target[:] = value
     mujoco.mj_forward(model, data)
     return data
 
@@ -243,6 +249,7 @@ def linearize_transition(
     eps: float = 1e-6,
     centered: bool = True,
     fd: str = "auto",
+    qvel: np.ndarray | None = None,
 ) -> Linearization:
     """Linearises one explicit semi-implicit Euler step with ``mjd_transitionFD``.
 
@@ -260,12 +267,14 @@ def linearize_transition(
         fd: ``mujoco`` (``mjd_transitionFD``, one state coordinate at a time), ``colored``
             (:mod:`tyremjc.analysis.colored_fd`: the same differences, columns without a common row
             perturbed together; a sparse A), or ``auto``: colored above 384 DOFs.
+        qvel: Velocity of the linearisation point, shape (nv,); zero if None (a spinning
+            rim: :mod:`tyremjc.analysis.spinning`).
 
     Returns:
         The linearisation with ``transition`` set.
     """
     with _Disabled(model, explicit_euler=True):
-        data = _data_at(model, qpos)
+        data = _data_at(model, qpos, qvel)
         if fd not in ("auto", "mujoco", "colored"):
             raise ValueError(f"fd must be 'auto', 'mujoco' or 'colored', got {fd!r}.")
         if fd == "colored" or (fd == "auto" and model.nv > _COLORED_MIN_NV and model.na == 0):
@@ -286,7 +295,12 @@ def linearize_transition(
 
 
 def linearize_inverse(
-    model: mujoco.MjModel, qpos: np.ndarray | None = None, *, eps: float = 1e-6
+    model: mujoco.MjModel,
+    qpos: np.ndarray | None = None,
+    *,
+    eps: float = 1e-6,
+    qvel: np.ndarray | None = None,
+    symmetric: bool = True,
 ) -> Linearization:
     """Linearises the inverse dynamics with ``mjd_inverseFD``: K = df/dq, C = df/dv, M.
 
@@ -294,24 +308,30 @@ def linearize_inverse(
         model: The model; gravity and contact are disabled during the call.
         qpos: Linearisation point, shape (nq,); the reference shape (qpos0) if None.
         eps: Finite-difference step [m, rad].
+        qvel: Velocity of the linearisation point, shape (nv,); zero if None.
+        symmetric: Symmetrise K and C (the finite-difference noise of a model at rest);
+            False keeps the gyroscopic (skew) part of C of a spinning rim.
 
     Returns:
         The linearisation with ``stiffness`` and ``damping`` set.
     """
     with _Disabled(model):
-        data = _data_at(model, qpos)
+        data = _data_at(model, qpos, qvel)
         nv = model.nv
         dfdq, dfdv, dfda = (np.zeros((nv, nv)) for _ in range(3))
         mujoco.mjd_inverseFD(model, data, eps, False, dfdq, dfdv, dfda, None, None, None, None)
         mass = _full_mass(model, data)
-    # mjd_inverseFD stores the transposed Jacobians (row = derivative variable); the
-    # matrices here are symmetric up to finite-difference noise.
+    # mjd_inverseFD stores the transposed Jacobians (row = derivative variable); at rest
+    # the matrices are symmetric up to finite-difference noise.
+    stiffness, damping = dfdq.T, dfdv.T
+    if symmetric:
+        stiffness, damping = 0.5 * (dfdq + dfdq.T), 0.5 * (dfdv + dfdv.T)
     return Linearization(
         qpos=data.qpos.copy(),
         timestep=float(model.opt.timestep),
         transition=None,
-        stiffness=0.5 * (dfdq + dfdq.T),
-        damping=0.5 * (dfdv + dfdv.T),
+        stiffness=stiffness,
+        damping=damping,
         mass=mass,
     )
 

@@ -31,11 +31,18 @@ __all__ = [
 
 
 class RimMount(ChoiceEnum):
-    """How the rim is held (the ``--rim`` choice)."""
+    """How the rim is held (the ``--rim`` choice).
+
+    ``fixed``: welded to the world (modal work). ``free``: a 6-DOF free joint (drops).
+    ``rig``: a vertical slide plus a spin hinge about the axle (test rigs). ``spin``: a
+    spin hinge about a world-fixed axle (the spinning tyre: its speed is set in the state
+    and held by the analysis, :mod:`tyremjc.analysis.spinning`).
+    """
 
     FIXED = "fixed"
     FREE = "free"
     RIG = "rig"
+    SPIN = "spin"
 
     @classmethod
     def label(cls) -> str:

@@ -9,11 +9,14 @@ from __future__ import annotations
 import argparse
 
 from tyremjc.analysis import modal
+from tyremjc.analysis import spinning
+from tyremjc.analysis.spinning import SpinState
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tyre import build_model
 from tyremjc.params import TyreParams
 from tyremjc.theory.elements import Belt
 from tyremjc.theory.modeid import ModeTable
+from tyremjc.theory.spinning import SpinningModes
 
 _TRANSITION_SOLVERS = ("auto", "eig", "reduced")
 
@@ -40,3 +43,11 @@ def run(
     if method == "transition":
         info["solver"] = solver
     return result.table, info
+
+
+def run_spinning(
+    method: str, args: argparse.Namespace, params: TyreParams, belt: Belt, m: int, spin: float
+) -> tuple[SpinningModes, SpinState]:
+    """Travelling modes of the MuJoCo tyre spinning at ``spin`` [rad/s] by ``method``."""
+    config = TyreModelConfig(belt=belt, m=m, scene=False, formulation=args.formulation)
+    return spinning.spinning_modes(params, config, spin, method=method)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -21,6 +22,7 @@ from tyremjc.params import TyreParams
 from tyremjc.theory import elements
 from tyremjc.theory import fe
 from tyremjc.theory import modeid
+from tyremjc.theory import spinning
 from tyremjc.theory.elements import Belt
 
 __all__ = ["METHODS", "MethodResult", "add_parser", "run"]
@@ -146,8 +148,78 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "(docs/performance.md, e.g. sms; default exact); the inverse method refuses those "
         "with constraints",
     )
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument(
+        "--speed-kmh",
+        type=float,
+        default=None,
+        help="spin the rim at Omega = V / R (R the belt radius): travelling modes in the "
+        "frame that turns with the rim, and as seen from the axle",
+    )
+    speed.add_argument(
+        "--spin-rad-s", type=float, default=None, help="spin the rim at this Omega [rad/s]"
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(run=run)
+
+
+def _spin(args: argparse.Namespace, params: TyreParams) -> float:
+    """Omega [rad/s] from --speed-kmh or --spin-rad-s (0 without either)."""
+    for flag, value, scale in (
+        ("--speed-kmh", args.speed_kmh, 1.0 / (3.6 * params.radius)),
+        ("--spin-rad-s", args.spin_rad_s, 1.0),
+    ):
+        if value is not None:
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{flag} must be in [0, inf), got {value!r}.")
+            return value * scale
+    return 0.0
+
+
+def _run_spinning(
+    args: argparse.Namespace, params: TyreParams, belt: Belt, m: int, spin: float
+) -> int:
+    """``--speed-kmh``/``--spin-rad-s`` above 0: the travelling modes of the spinning tyre."""
+    if args.n_modes is not None:
+        raise ValueError("--n-modes is not supported with a spinning rim.")
+    info: dict[str, Any] = {"mass": "lumped"}
+    if args.method == "fe":
+        if args.mass != "consistent" and args.mass != "lumped":
+            raise ValueError(f"--mass must be 'consistent' or 'lumped', got {args.mass!r}.")
+        modes = spinning.spinning_fe_modes(params, belt, m, spin)
+    else:
+        from tyremjc.commands import _mujoco_modes
+
+        modes, state = _mujoco_modes.run_spinning(args.method, args, params, belt, m, spin)
+        info["formulation"] = str(args.formulation)
+        info["expansion_m"] = state.expansion
+    records = modes.to_records(params)
+    speed_kmh = spin * params.radius * 3.6
+    if args.json:
+        out: dict[str, Any] = {"belt": belt.value, "m": m, "method": args.method}
+        out.update(info)
+        out["spin_rad_s"] = spin
+        out["speed_kmh"] = speed_kmh
+        out["hoop_share"] = 0.0
+        out["params"] = params.to_dict()
+        out["modes"] = records
+        print_json(out)
+        return 0
+    print(
+        f"Spinning belt modes: belt={belt.value} m={m} method={args.method} "
+        f"Omega={spin:.4g} rad/s (V = {speed_kmh:.4g} km/h at R = {params.radius:g} m); "
+        "rotating frame, and seen from the axle"
+    )
+    print(
+        f"{'#':>5} {'freq [Hz]':>11} {'axle [Hz]':>11} {'n':>4}  {'group':<10} {'wave':<9} "
+        f"{'ring [Hz]':>11}"
+    )
+    for i, rec in enumerate(records):
+        print(
+            f"{i + 1:>5} {rec['freq_hz']:>11.2f} {rec['freq_fixed_hz']:>11.2f} {rec['n']:>4}  "
+            f"{rec['group']:<10} {rec['direction']:<9} {_fmt(rec['ring_freq_hz'], '.2f', 11)}"
+        )
+    return 0
 
 
 def _fmt(value: float | None, spec: str, width: int) -> str:
@@ -160,6 +232,11 @@ def run(args: argparse.Namespace) -> int:
     m = elements.validate_m(args.m)
     modeid.Grouping.parse(args.grouping)
     params = params_from_args(args)
+    if args.method not in METHODS:
+        raise ValueError(f"--method must be one of {list(METHODS)}, got {args.method!r}.")
+    spin = _spin(args, params)
+    if spin > 0:
+        return _run_spinning(args, params, belt, m, spin)
     result = _run_method(args, params, belt, m)
     table = result.table
     records = table.to_records()
@@ -168,7 +245,12 @@ def run(args: argparse.Namespace) -> int:
         out.update(result.info)
         out["grouping"] = table.grouping.value
         out["doubling_ok"] = table.doubling_ok
+        out["spin_rad_s"] = 0.0
+        out["speed_kmh"] = 0.0
         out["params"] = params.to_dict()
+        for rec in records:  # at rest every mode stands; seen from the axle as in the rim
+            rec["freq_fixed_hz"] = rec["freq_hz"]
+            rec["direction"] = "none"
         out["modes"] = records
         print_json(out)
         return 0

@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "FIELD_LABELS",
+    "new_figure",
     "plot_frequency_order",
     "plot_participation",
     "plot_sensitivity",
@@ -46,7 +47,7 @@ _GROUP_STYLE = {
 }
 
 
-def _new_figure(width: float, height: float) -> Figure:
+def new_figure(width: float, height: float) -> Figure:
     """Returns an empty figure on an Agg canvas (no pyplot, no display)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -67,7 +68,7 @@ def plot_frequency_order(ordered: OrderedModes, *, title: str | None = None) -> 
         The figure: markers of modal number n (left axis) per frequency order, one marker
         style per group, and the frequency itself on the right axis.
     """
-    fig = _new_figure(7.0, 4.2)
+    fig = new_figure(7.0, 4.2)
     ax = fig.add_subplot()
     order = np.arange(1, len(ordered.freq_hz) + 1)
     for group in GROUPS:
@@ -108,7 +109,7 @@ def plot_participation(ordered: OrderedModes, *, title: str | None = None) -> Fi
         The figure: |A| and |B| per mode (upper panel) and the group of each mode as a strip
         (lower panel).
     """
-    fig = _new_figure(8.0, 4.6)
+    fig = new_figure(8.0, 4.6)
     ax, strip = fig.subplots(2, 1, sharex=True, height_ratios=[5, 1])
     order = np.arange(1, len(ordered.freq_hz) + 1)
     ax.plot(
@@ -174,7 +175,7 @@ def plot_sensitivity(
     if not 1 <= len(results) <= 4:
         raise ValueError(f"results must hold 1 to 4 Sensitivity objects, got {len(results)}.")
     g = GROUPS.index(group)
-    fig = _new_figure(10.0, 6.6)
+    fig = new_figure(10.0, 6.6)
     axes = fig.subplots(2, 2, sharex=True).ravel()
     colors = ("tab:blue", "tab:orange", "tab:green", "tab:purple")
     for ax, result in zip(axes, results, strict=False):
@@ -216,5 +217,11 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: int = 110) ->
     """
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi)
+    # Atomic: a temporary file in the same folder, renamed over the target.
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    try:
+        fig.savefig(tmp, dpi=dpi, format=path.suffix.lstrip(".") or None)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
     return path
