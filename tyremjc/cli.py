@@ -24,6 +24,8 @@ COMMANDS = (
     "generate",
     "inflate",
     "drop",
+    "roll",
+    "slip_curve",
     "render_modes",
     "render",
     "demo",
@@ -45,6 +47,18 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _describe(e: BaseException) -> str:
+    """The one-line message of an error; numpy's and scipy's get their context."""
+    module = type(e).__module__ or ""
+    if module.startswith(("numpy", "scipy")):  # LinAlgError (a ValueError), ArpackError
+        return (
+            f"the eigen-solver or linear algebra failed ({type(e).__name__}: {e}): the "
+            "matrices are ill-conditioned or indefinite for these parameters; check --params "
+            "(each field within its band) and -m."
+        )
+    return str(e)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     parser = build_parser()
@@ -57,7 +71,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         os.dup2(devnull, sys.stdout.fileno())
         return 0
     except (ValueError, TypeError, OSError) as e:
-        print(f"tyremjc {args.command}: error: {e}", file=sys.stderr)
+        print(f"tyremjc {args.command}: error: {_describe(e)}", file=sys.stderr)
+        return 2
+    except ArithmeticError as e:  # ZeroDivisionError, OverflowError, FloatingPointError
+        print(
+            f"tyremjc {args.command}: error: numerical failure ({type(e).__name__}: {e}); "
+            "the parameters are probably outside the model's range: check --params and -m.",
+            file=sys.stderr,
+        )
         return 2
     except MemoryError:
         print(
@@ -68,6 +89,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (SimulationDivergedError, EquilibriumNotReachedError) as e:
         print(f"tyremjc {args.command}: simulation failed: {e}", file=sys.stderr)
         return 3
+    except RuntimeError as e:
+        if not (type(e).__module__ or "").startswith("scipy"):  # ArpackNoConvergence
+            raise
+        print(f"tyremjc {args.command}: error: {_describe(e)}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -36,13 +36,16 @@ class RimMount(ChoiceEnum):
     ``fixed``: welded to the world (modal work). ``free``: a 6-DOF free joint (drops).
     ``rig``: a vertical slide plus a spin hinge about the axle (test rigs). ``spin``: a
     spin hinge about a world-fixed axle (the spinning tyre: its speed is set in the state
-    and held by the analysis, :mod:`tyremjc.analysis.spinning`).
+    and held by the analysis, :mod:`tyremjc.analysis.spinning`). ``roll``: a slide along
+    the road (x), a vertical slide and the spin hinge, in that order (the rolling rig of
+    :mod:`tyremjc.sim.rolling`).
     """
 
     FIXED = "fixed"
     FREE = "free"
     RIG = "rig"
     SPIN = "spin"
+    ROLL = "roll"
 
     @classmethod
     def label(cls) -> str:
@@ -109,7 +112,17 @@ class TreadParams:
         impedance_min: solimp[0], impedance at zero penetration, in (0, 1) [-].
         impedance_max: solimp[1], impedance at ``impedance_width`` penetration [-].
         impedance_width: solimp[2], penetration over which impedance rises [m].
-        friction: Sliding friction coefficient [-].
+        friction: Sliding friction coefficient of tread on road [-] (MuJoCo contact and
+            the brush tread alike).
+        brush_radial_stiffness: Brush tread (rolling, :mod:`tyremjc.sim.tread`): radial
+            stiffness of the tread rubber per belt length, force per penetration per
+            length [N/m^2].
+        brush_radial_damping: Brush tread radial damping per belt length [N s/m^2].
+        brush_tangential_stiffness: Brush tread bristle stiffness along the road per belt
+            length [N/m^2] (sets the slip stiffness with the contact length).
+        brush_tangential_damping: Brush tread bristle damping along the road per belt
+            length [N s/m^2].
+        brush_samples: Brush tread sample points per belt element [-], >= 1.
     """
 
     radius: float = 0.01
@@ -119,10 +132,30 @@ class TreadParams:
     impedance_max: float = 0.95
     impedance_width: float = 3e-4
     friction: float = 1.0
+    brush_radial_stiffness: float = 5e7
+    brush_radial_damping: float = 1.0e4
+    brush_tangential_stiffness: float = 2e7
+    brush_tangential_damping: float = 2.0e3
+    brush_samples: int = 8
 
     def __post_init__(self) -> None:
         """Validates the contact parameters."""
         _check_positive(self, "radius", "timeconst", "dampratio", "impedance_width", "friction")
+        _check_positive(self, "brush_radial_stiffness", "brush_tangential_stiffness")
+        for name in ("brush_radial_damping", "brush_tangential_damping"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise TypeError(f"{name} must be a real number, got {value!r}.")
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be in [0, inf), got {value!r}.")
+        if (
+            isinstance(self.brush_samples, bool)
+            or not isinstance(self.brush_samples, int)
+            or not 1 <= self.brush_samples <= 64
+        ):
+            raise ValueError(
+                f"brush_samples must be an integer in [1, 64], got {self.brush_samples!r}."
+            )
         for name in ("impedance_min", "impedance_max"):
             value = getattr(self, name)
             if not 0 < value < 1:

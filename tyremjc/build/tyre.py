@@ -138,6 +138,12 @@ def build_spec(
             name=names.RIM_VERTICAL_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1]
         )
         rim.add_joint(name=names.RIM_SPIN_JOINT, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, -1, 0])
+    elif config.rim is RimMount.ROLL:
+        rim.add_joint(name=names.RIM_ROAD_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+        rim.add_joint(
+            name=names.RIM_VERTICAL_JOINT, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1]
+        )
+        rim.add_joint(name=names.RIM_SPIN_JOINT, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, -1, 0])
     elif config.rim is RimMount.SPIN:
         # Axis -y: a positive spin turns the nodes towards increasing node angle.
         rim.add_joint(name=names.RIM_SPIN_JOINT, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, -1, 0])

@@ -17,7 +17,10 @@ from tyremjc.viz.plotting import new_figure
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["plot_bode", "plot_campbell"]
+    from tyremjc.sim.rolling import RollResult
+    from tyremjc.sim.slip import SlipCurve
+
+__all__ = ["plot_bode", "plot_campbell", "plot_roll", "plot_slip_curve"]
 
 
 def plot_bode(
@@ -92,4 +95,54 @@ def plot_campbell(
             ax.axvline(critical_kmh, color="tab:red", lw=0.8)
     axes[panels[0]].set_ylabel("frequency [Hz]")
     fig.suptitle(title)
+    return fig
+
+
+def plot_roll(result: RollResult) -> Figure:
+    """Road forces, axle height and wheel speed of a roll against time, window shaded."""
+    fig = new_figure(8.0, 7.0)
+    axes = fig.subplots(4, 1, sharex=True)
+    t = result.time
+    start = t[-1] - result.options.window
+    for ax, y, label in (
+        (axes[0], result.fz, "Fz road [N]"),
+        (axes[1], result.fx, "Fx road [N]"),
+        (axes[2], result.axle_height * 1e3, "axle height [mm]"),
+        (axes[3], result.spin_speed, "wheel speed [rad/s]"),
+    ):
+        ax.plot(t, y, lw=0.8)
+        ax.axvspan(start, t[-1], color="0.9", zorder=0)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time [s] (shaded: the steady window)")
+    o = result.options
+    fig.suptitle(
+        f"rolling rig: {o.speed * 3.6:g} km/h, {o.load:g} N, spin {o.spin}, "
+        f"{o.tyre.belt.value} m = {o.tyre.m} ({o.tyre.formulation})"
+    )
+    return fig
+
+
+def plot_slip_curve(curve: SlipCurve) -> Figure:
+    """Fx against slip ratio, with the +-mu Fz lines and the slip stiffness at 0."""
+    fig = new_figure(7.0, 4.5)
+    ax = fig.subplots()
+    ax.plot(curve.slip_ratio, curve.fx, "o-", ms=3.5, label="tyremjc, steady Fx")
+    mu_fz = curve.friction * curve.load
+    for sign in (1, -1):
+        ax.axhline(sign * mu_fz, color="tab:red", lw=0.8, ls="--")
+    ax.text(curve.slip_ratio.min(), 0.92 * mu_fz, "mu Fz", color="tab:red")
+    try:
+        c = curve.slip_stiffness
+        k = np.linspace(-0.05, 0.05, 3)
+        ax.plot(k, curve.free_fx + c * k, "k:", label=f"slip stiffness {c / 1e3:.1f} kN")
+    except ValueError:
+        pass
+    ax.set_xlabel("slip ratio kappa [-] (driving +)")
+    ax.set_ylabel("Fx [N]")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    ax.set_title(
+        f"longitudinal slip curve, Fz = {curve.load:g} N, R_e = {curve.effective_radius * 1e3:.2f} mm"
+    )
     return fig

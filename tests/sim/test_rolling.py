@@ -1,0 +1,133 @@
+"""The rolling rig (tyremjc.sim.rolling, tyremjc.sim.slip) against its physics.
+
+Free rolling at 60 km/h and 3 kN at the default m = 64 (sms): the vertical road force is
+the applied load, the wheel's moment balance holds, the ripple and the rolling resistance
+meet the issue's bounds, the power balance closes, and the slip curve is odd about its
+free-rolling point with a slip stiffness near the brush model's closed form.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tyremjc.build.scene import Drum
+from tyremjc.build.scene import Scene
+from tyremjc.params import TyreParams
+from tyremjc.sim import rolling
+from tyremjc.sim import slip
+from tyremjc.sim.tread import brush_slip_stiffness
+
+
+@pytest.fixture(scope="module")
+def params():
+    return TyreParams()
+
+
+@pytest.fixture(scope="module")
+def free(params):
+    return rolling.roll(params, rolling.RollOptions())
+
+
+def test_free_rolling_is_steady_and_carries_the_load(free, params):
+    s = free.summary()
+    assert s["steady"]
+    # Vertical equilibrium: the road carries the load (the axle force plus the tyre's
+    # weight, gravity on); measured 0.01 %.
+    assert s["fz_n"] == pytest.approx(3000.0, rel=3e-4)
+    # The issue's bound: Fz ripple at most 1 % RMS of the load (measured 0.34 %).
+    assert s["fz_ripple_rms_n"] <= 0.01 * 3000.0
+    assert s["rolling_resistance_n"] > 0
+    # Free rolling: the servo holding the speed supplies the rolling resistance.
+    assert free.mean("axle_fx") == pytest.approx(s["rolling_resistance_n"], rel=0.02)
+    unloaded = params.radius + free.options.tyre.tread.radius
+    assert s["loaded_radius_m"] < unloaded
+    assert s["effective_rolling_radius_m"] < unloaded
+
+
+def test_effective_rolling_radius_is_the_belt_radius(free, params):
+    # The belt is nearly inextensible (membrane EA / k_r R^2 = 96): its circumference sets
+    # the rolling radius, R_e = R (1 + hoop strain), not the tread surface; measured
+    # +0.19 % of R (the hoop strain of the pretension and the load).
+    assert free.summary()["effective_rolling_radius_m"] / params.radius - 1 == pytest.approx(
+        1.9e-3, abs=1.0e-3
+    )
+
+
+def test_power_balance_closes(free):
+    # Rolling resistance times V against the power the model's damping (sidewall, beta K
+    # on tendons and sms rows) and the tread (radial damping, bristle damping, sliding)
+    # dissipate; measured 0.971 at m = 64 (0.974 at m = 256); the issue asks 5 %.
+    assert free.summary()["power_balance"] == pytest.approx(1.0, abs=0.05)
+
+
+def test_rolling_resistance_converged_in_m(params, free):
+    # The issue's bound: the default m within 5 % of m = 256 (measured 0.5 %).
+    fine = rolling.roll(params, rolling.RollOptions().with_tyre(m=256))
+    rr, rr_fine = free.summary()["rolling_resistance_n"], fine.summary()["rolling_resistance_n"]
+    assert rr == pytest.approx(rr_fine, rel=0.015)
+    assert fine.summary()["fz_ripple_rms_n"] <= 0.01 * 3000.0
+
+
+def test_slip_curve_shape(params):
+    base = rolling.RollOptions(duration=0.5)
+    curve = slip.slip_curve(params, base, np.array([-0.2, -0.01, 0.0, 0.01, 0.2]), workers=2)
+    fx = dict(zip(curve.slip_ratio.round(3), curve.fx, strict=True))
+    assert curve.steady.all()
+    # kappa = 0 is free rolling (the radius came from a free roll): Fx = -rolling resistance.
+    assert fx[0.0] == pytest.approx(curve.free_fx, abs=2.0)
+    # Odd about the free-rolling point (measured 3.1 % at +-0.01).
+    assert fx[0.01] - fx[0.0] == pytest.approx(-(fx[-0.01] - fx[0.0]), rel=0.06)
+    # Slip stiffness 10..30 Fz (measured 19.4 Fz), below the rigid-carcass brush's k L^2 / 2
+    # with the measured contact length (the belt's compliance): measured 0.93 of it.
+    c = curve.slip_stiffness
+    assert 10 * 3000 < c < 30 * 3000
+    free = rolling.roll(params, base)
+    bound = brush_slip_stiffness(base.tyre.tread, free.mean("contact_length"))
+    assert 0.8 * bound < c < bound
+    # Saturation at mu Fz (the issue asks 10 % at |kappa| = 0.2; measured 1.8 %, 0.8 %).
+    mu_fz = base.tyre.tread.friction * 3000.0
+    assert fx[0.2] == pytest.approx(mu_fz, rel=0.05)
+    assert fx[-0.2] == pytest.approx(-mu_fz, rel=0.05)
+    assert abs(curve.peak_fx) <= 1.01 * mu_fz
+
+
+def test_driving_torque_balances_the_road_force(params):
+    # A driving torque T: at steady state the wheel's moment balance gives
+    # Fx (loaded radius) ~ T + rolling-resistance moment; here only the sign and size.
+    r = rolling.roll(params, rolling.RollOptions(spin="torque", drive_torque=300.0))
+    s = r.summary()
+    assert s["fx_n"] > 0
+    assert s["fx_n"] * s["loaded_radius_m"] == pytest.approx(300.0, rel=0.1)
+
+
+def test_drum_road(params):
+    scene = Scene(ground=(Drum(diameter=2.0),))
+    r = rolling.roll(params, rolling.RollOptions(duration=0.5).with_tyre(scene=scene))
+    s = r.summary()
+    assert s["fz_n"] == pytest.approx(3000.0, rel=1e-3)
+    assert s["rolling_resistance_n"] > 0
+
+
+@pytest.mark.parametrize(
+    ("changes", "pattern"),
+    [
+        ({"speed": 0.0}, r"speed must be in \(0, inf\)"),
+        ({"spin": "coast"}, r"spin must be one of \['free', 'torque', 'slip'\]"),
+        ({"slip_ratio": -1.0}, r"slip_ratio must be in \(-1, 1\]"),
+        ({"axle": "floating"}, r"axle must be one of \['free', 'fixed'\]"),
+        ({"duration": 0.2}, r"duration \(0.2 s\) must exceed 2 ramp \+ window"),
+        ({"record_interval": 0.1}, r"record_interval .* at most a tenth of the window"),
+    ],
+)
+def test_bad_options_name_the_parameter(changes, pattern):
+    with pytest.raises(ValueError, match=pattern):
+        rolling.RollOptions(**changes)
+
+
+def test_parse_slips():
+    np.testing.assert_allclose(slip.parse_slips("-0.3:0.3:25")[[0, 12, 24]], [-0.3, 0.0, 0.3])
+    np.testing.assert_allclose(slip.parse_slips("0.1,-0.1"), [0.1, -0.1])
+    for bad in ("a:b", "0:1:1", "1.5", "0:0.1:1000"):
+        with pytest.raises(ValueError, match="--slips"):
+            slip.parse_slips(bad)

@@ -1,0 +1,105 @@
+"""The brush tread (tyremjc.sim.tread): geometry, consistent loads, the brush closed form."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from tyremjc.build.config import TreadParams
+from tyremjc.build.scene import Cleat
+from tyremjc.build.scene import Floor
+from tyremjc.build.scene import Scene
+from tyremjc.params import TyreParams
+from tyremjc.sim import rolling
+from tyremjc.sim.tread import BrushTread
+from tyremjc.sim.tread import Ground
+from tyremjc.sim.tread import brush_slip_stiffness
+
+
+@pytest.fixture(scope="module")
+def params():
+    return TyreParams()
+
+
+def _tread(params, scene=None):
+    options = rolling.RollOptions()  # m = 64, the rig's coarsest belt
+    model = rolling.roll_model(params, options)
+    return model, BrushTread(model, params, 64, 3, options.tyre.tread, scene or Scene())
+
+
+def test_hermite_curve_follows_the_reference_circle(params):
+    # At the reference shape the element curves (cubic Hermite with the nodes' tangents)
+    # approximate the belt circle to O(l^4): measured 9.6e-8 m at m = 64 (2.4e-5 m at
+    # m = 16: the l^4 law; the chord's midpoint sagitta at m = 64 is 2.9e-4 m).
+    model, tread = _tread(params)
+    data = mujoco.MjData(model)
+    data.qpos[model.joint("rim_vertical").qposadr[0]] = 1.0  # lift off: no contact
+    tread.forces(model, data, 1e-4)
+    node = tread.nodes(data.qpos, data.qvel)
+    centre = node["centre"]
+    # Reconstruct the samples the force call used: all are off the road, so use the curve.
+    i = tread.element
+    pos = node["pos"]
+    nxt = (i + 1) % 64
+    chord = pos[nxt] - pos[i]
+    le = np.hypot(*chord.T)
+    c = chord / le[:, None]
+    n = np.stack([c[:, 1], -c[:, 0]], axis=1)
+    alpha = np.pi / 64
+    xi = tread.xi
+    w = le * (xi * (1 - xi) ** 2 * alpha + xi**2 * (1 - xi) * alpha)
+    p = pos[i] + (xi * le)[:, None] * c + w[:, None] * n
+    radius = np.hypot(*(p - centre).T)
+    assert 1e-8 < np.max(np.abs(radius - params.radius)) < 2e-7
+
+
+def test_generalised_forces_are_the_contact_forces_resultant(params):
+    # The consistent nodal loads (linear along the chord, Hermite across it, hinge moments)
+    # with the offset moments must give the rim the resultant of the contact forces and
+    # their moment about the centre (at the road contact points) exactly: computed here
+    # independently from the contact points and forces.
+    model, tread = _tread(params, scene=Scene(ground=(Floor(),)))
+    data = mujoco.MjData(model)
+    data.qpos[model.joint("rim_vertical").qposadr[0]] = -0.004  # pressed 4 mm
+    data.qvel[model.joint("rim_road").dofadr[0]] = 5.0  # sliding: tangential forces too
+    tread.forces(model, data, 1e-4)  # the bristles anchor
+    data.qpos[model.joint("rim_road").qposadr[0]] = 1e-4
+    q = tread.forces(model, data, 1e-4)
+    f = tread.last_forces
+    assert f[:, 1].sum() > 100 and abs(f[:, 0].sum()) > 10
+    for name, k in (("rim_road", 0), ("rim_vertical", 1)):
+        assert q[model.joint(name).dofadr[0]] == pytest.approx(f[:, k].sum(), rel=1e-12)
+    centre = tread.nodes(data.qpos, data.qvel)["centre"]
+    r = tread.last_points - centre
+    moment = float(np.sum(r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]))
+    spin = q[model.joint("rim_spin").dofadr[0]]
+    assert spin == pytest.approx(moment, rel=1e-12)
+    # The contact points lie on the road (z = 0) and carry the forces.
+    np.testing.assert_allclose(tread.last_points[:, 1], 0.0, atol=1e-12)
+
+
+def test_ground_distance_of_the_cleats():
+    box = Ground(Scene(ground=(Floor(), Cleat(height=0.01, length=0.02, x=0.0))))
+    x = np.array([0.0, 0.0, 0.02, 0.011, -0.5])
+    z = np.array([0.02, 0.005, 0.0, 0.011, 0.003])
+    d, nx, nz = box.distance(x, z)
+    np.testing.assert_allclose(d, [0.01, -0.005, 0.0, np.hypot(0.001, 0.001), 0.003], atol=1e-12)
+    assert (nx[0], nz[0]) == (0.0, 1.0)
+    round_ = Ground(Scene(ground=(Cleat(height=0.01, length=0.04, x=0.0, shape="cylinder"),)))
+    d, _, _ = round_.distance(np.array([0.0]), np.array([0.02]))
+    assert d[0] == pytest.approx(0.01, abs=1e-12)
+
+
+def test_brush_slip_stiffness_closed_form():
+    tread = TreadParams()
+    assert brush_slip_stiffness(tread, 0.1) == pytest.approx(0.5 * 2e7 * 0.01)
+
+
+def test_bad_tread_parameters_name_the_field():
+    with pytest.raises(ValueError, match=r"brush_radial_stiffness must be in \(0, inf\)"):
+        TreadParams(brush_radial_stiffness=0.0)
+    with pytest.raises(ValueError, match=r"brush_samples must be an integer in \[1, 64\]"):
+        TreadParams(brush_samples=0)
+    with pytest.raises(ValueError, match=r"brush_radial_damping must be in \[0, inf\)"):
+        TreadParams(brush_radial_damping=-1.0)

@@ -1,0 +1,63 @@
+"""Arguments shared by the rolling-rig commands (``roll``, ``slip-curve``)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from tyremjc.build.scene import Drum
+from tyremjc.build.scene import Floor
+from tyremjc.build.scene import Scene
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.sim.rolling import ROLL_TYRE
+from tyremjc.sim.rolling import RollOptions
+
+__all__ = ["add_rig_arguments", "options_from_args"]
+
+
+def add_rig_arguments(p: argparse.ArgumentParser, *, duration: float = 0.6) -> None:
+    """Speed, load, road, belt, formulation, timestep and duration options."""
+    p.add_argument("--speed-kmh", type=float, default=60.0, help="forward speed [km/h] (60)")
+    p.add_argument("--load-n", type=float, default=3000.0, help="vertical load [N] (3000)")
+    p.add_argument("--road", default="flat", help="flat (a flat track) or drum (default flat)")
+    p.add_argument(
+        "--drum-diameter", type=float, default=2.0, help="drum diameter [m] (default 2.0)"
+    )
+    add_belt_arguments(p, belt=ROLL_TYRE.belt.value, m=ROLL_TYRE.m)
+    add_params_argument(p)
+    p.add_argument(
+        "--formulation",
+        default=str(ROLL_TYRE.formulation),
+        help=f"belt formulation (docs/performance.md; default {ROLL_TYRE.formulation}, or exact)",
+    )
+    p.add_argument("--timestep", type=float, default=None, help="timestep [s] (automatic)")
+    p.add_argument(
+        "--duration", type=float, default=duration, help=f"simulated time [s] ({duration:g})"
+    )
+    p.add_argument("--window", type=float, default=0.2, help="final averaging window [s] (0.2)")
+
+
+def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions:
+    """The :class:`~tyremjc.sim.rolling.RollOptions` of the command line."""
+    for flag, value in (("--speed-kmh", args.speed_kmh), ("--load-n", args.load_n)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
+    if args.road not in ("flat", "drum"):
+        raise ValueError(f"--road must be one of ['flat', 'drum'], got {args.road!r}.")
+    ground = (Floor(),) if args.road == "flat" else (Drum(diameter=args.drum_diameter),)
+    tyre = ROLL_TYRE.replace(
+        belt=args.belt,
+        m=args.m,
+        formulation=args.formulation,
+        timestep=args.timestep,
+        scene=Scene(ground=ground),
+    )
+    return RollOptions(
+        tyre=tyre,
+        speed=args.speed_kmh / 3.6,
+        load=args.load_n,
+        duration=args.duration,
+        window=args.window,
+        **fields,
+    )

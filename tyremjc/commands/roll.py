@@ -1,0 +1,192 @@
+"""``tyremjc roll``: the tyre on the rolling rig, free, driven or braked; steady forces."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import pathlib
+import sys
+import tempfile
+
+import numpy as np
+
+from tyremjc.commands import params_from_args
+from tyremjc.commands import print_json
+from tyremjc.commands._rig import add_rig_arguments
+from tyremjc.commands._rig import options_from_args
+from tyremjc.sim import rolling
+
+_VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "roll",
+        help="roll the loaded tyre on a test rig: rolling radius, resistance, forces",
+        description="Roll the tyre on a test rig: the axle carried at a constant speed over "
+        "a flat road (or a drum turning under a fixed axle), a vertical load on a free "
+        "slide, the wheel free, driven by a torque, or held at a slip ratio. The tyre meets "
+        "the road through the brush tread (docs/rolling.md). Reports the steady longitudinal "
+        "and vertical forces, the effective rolling and loaded radii, the rolling "
+        "resistance and the contact length.",
+    )
+    add_rig_arguments(p)
+    drive = p.add_mutually_exclusive_group()
+    drive.add_argument(
+        "--slip", type=float, default=None, help="hold the slip ratio kappa (SAE, driving +)"
+    )
+    drive.add_argument(
+        "--drive-torque", type=float, default=None, help="driving torque [N m] (braking -)"
+    )
+    p.add_argument(
+        "--effective-radius",
+        type=float,
+        default=None,
+        help="R_e for --slip [m] (default: from a free roll first)",
+    )
+    p.add_argument("--video", metavar="PATH", default=None, help="render the roll (MP4, GIF)")
+    p.add_argument("--video-speed", type=float, default=0.05, help="playback speed (0.05)")
+    p.add_argument("--out", metavar="DIR", default=None, help="write series, summary, plot")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument(
+        "--progress",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="progress bar on stderr (default: when stderr is a terminal)",
+    )
+    p.set_defaults(run=run)
+
+
+def _check_outputs(args: argparse.Namespace) -> None:
+    """Output paths are checked before any simulation."""
+    if args.video is not None:
+        if not args.video.lower().endswith(_VIDEO_SUFFIXES):
+            raise ValueError(f"--video must end in .mp4 or .gif, got {args.video!r}.")
+        parent = pathlib.Path(args.video).resolve().parent
+        if not parent.is_dir():
+            raise ValueError(f"--video: folder {str(parent)!r} does not exist.")
+    if args.out is not None and pathlib.Path(args.out).exists():
+        if not pathlib.Path(args.out).is_dir():
+            raise ValueError(f"--out {args.out!r} exists and is not a folder.")
+
+
+def write_outputs(result: rolling.RollResult, out: pathlib.Path, stem: str) -> list[str]:
+    """Writes the series (CSV with units, npz), the summary (JSON) and a plot, atomically."""
+    out.mkdir(parents=True, exist_ok=True)
+    series = result.series()
+    written = []
+
+    def atomic(name: str, write) -> None:
+        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".tmp")
+        os.close(fd)
+        try:
+            write(tmp)
+            os.replace(tmp, out / name)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        written.append(str(out / name))
+
+    def csv_file(path: str) -> None:
+        with open(path, "w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f)
+            w.writerow(series)
+            for row in zip(*series.values(), strict=True):
+                w.writerow([repr(float(v)) for v in row])
+
+    def npz_file(path: str) -> None:
+        with open(path, "wb") as f:
+            np.savez_compressed(f, **series, summary=json.dumps(result.summary()))
+
+    def json_file(path: str) -> None:
+        pathlib.Path(path).write_text(json.dumps(result.summary(), indent=2) + "\n")
+
+    atomic(f"{stem}.csv", csv_file)
+    atomic(f"{stem}.npz", npz_file)
+    atomic(f"{stem}_summary.json", json_file)
+    from tyremjc.viz import charts
+    from tyremjc.viz import plotting
+
+    fig = charts.plot_roll(result)
+    plotting.save_figure(fig, out / f"{stem}.png")
+    written.append(str(out / f"{stem}.png"))
+    return written
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    _check_outputs(args)
+    params = params_from_args(args)
+    fields: dict[str, object] = {}
+    if args.video is not None:
+        if not args.video_speed > 0:
+            raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
+        fields["qpos_interval"] = args.video_speed / 30.0
+    if args.slip is not None:
+        fields |= {"spin": "slip", "slip_ratio": args.slip}
+        if args.effective_radius is not None:
+            fields["effective_radius"] = args.effective_radius
+    elif args.drive_torque is not None:
+        fields |= {"spin": "torque", "drive_torque": args.drive_torque}
+    options = options_from_args(args, **fields)
+    progress = sys.stderr.isatty() if args.progress is None else args.progress
+    if options.spin == "slip" and options.effective_radius is None:
+        free = rolling.roll(params, options.replace(spin="free", qpos_interval=None))
+        options = options.replace(effective_radius=options.speed / free.mean("spin_speed"))
+    result = rolling.roll(params, options, progress="roll" if progress else False)
+    summary = result.summary()
+    stem = (
+        f"roll_{options.tyre.belt.value}_m{options.tyre.m}_{args.speed_kmh:g}kmh_{args.load_n:g}N"
+    )
+    if args.out is not None:
+        summary["out"] = write_outputs(result, pathlib.Path(args.out), stem)
+    if args.video is not None:
+        from tyremjc.viz import render
+
+        frames = render.render_trajectory(
+            result.model,
+            result.qpos,
+            result.qpos_time,
+            30.0,
+            args.video_speed,
+            options=render.RenderOptions(track="rim_x", margin=1.6),
+            caption=f"{args.speed_kmh:g} km/h, {args.load_n:g} N, brush tread",
+        )
+        render.write_video(args.video, frames, 30.0)
+        summary["video"] = args.video
+    if args.json:
+        print_json(summary)
+        return 0
+    print(
+        f"roll: {options.tyre.belt.value}, m = {options.tyre.m}, {options.tyre.formulation}, "
+        f"{args.speed_kmh:g} km/h, {args.load_n:g} N, spin {options.spin}"
+    )
+    rows = [
+        ("Fx", f"{summary['fx_n']:.2f} N"),
+        ("Fz", f"{summary['fz_n']:.1f} N (ripple {summary['fz_ripple_rms_n']:.2f} N RMS)"),
+        ("loaded radius", f"{summary['loaded_radius_m'] * 1e3:.3f} mm"),
+        ("contact length", f"{summary['contact_length_m'] * 1e3:.1f} mm"),
+        ("steady", "yes" if summary["steady"] else "no"),
+        ("simulated / wall", f"{summary['sim_time_s']:.3f} s / {summary['wall_time_s']:.2f} s"),
+    ]
+    if options.spin == "free":
+        rows[2:2] = [
+            ("eff. rolling radius", f"{summary['effective_rolling_radius_m'] * 1e3:.3f} mm"),
+            (
+                "rolling resistance",
+                f"{summary['rolling_resistance_n']:.2f} N "
+                f"(coefficient {summary['rolling_resistance_coefficient']:.4f})",
+            ),
+        ]
+    else:
+        rows.insert(0, ("slip ratio", f"{summary['slip_ratio']:.4f}"))
+    for name, value in rows:
+        print(f"  {name:<20} {value}")
+    for path in summary.get("out", []):
+        print(f"  wrote {path}")
+    if "video" in summary:
+        print(f"  wrote {summary['video']}")
+    return 0
