@@ -26,6 +26,7 @@ COMMANDS = (
     "drop",
     "roll",
     "slip_curve",
+    "cleat",
     "render_modes",
     "render",
     "demo",

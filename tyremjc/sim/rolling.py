@@ -202,7 +202,8 @@ class RollResult:
         fx: Longitudinal road force on the tyre, positive forward, shape (k,) [N].
         fz: Vertical road force on the tyre, shape (k,) [N].
         axle_fx: Force of the road servo on the axle (what holds V), shape (k,) [N].
-        axle_fz: Vertical force on the axle (the load, or the fixed axle's servo), (k,) [N].
+        axle_fz: Vertical force the tyre transmits to the axle (free axle: the load; fixed
+            axle: the weight less the holding servo's force, the road's Fz at rest), (k,) [N].
         axle_height: Axle height above the road, shape (k,) [m].
         spin_speed: Wheel speed Omega (positive rolling forward), shape (k,) [rad/s].
         contact_length: Extent along the road of the touching tread samples, (k,) [m].
@@ -213,6 +214,7 @@ class RollResult:
         sim_time: Simulated time [s]; wall_time: its wall-clock time [s]; steps [-];
         timestep: [s].
         model: The compiled model that ran (reused by videos; not saved).
+        final_qpos: The state at the end, positions (nq,); final_qvel: velocities (nv,).
     """
 
     options: RollOptions
@@ -235,6 +237,8 @@ class RollResult:
     steps: int
     timestep: float
     model: mujoco.MjModel | None = dataclasses.field(default=None, compare=False, repr=False)
+    final_qpos: np.ndarray | None = dataclasses.field(default=None, compare=False, repr=False)
+    final_qvel: np.ndarray | None = dataclasses.field(default=None, compare=False, repr=False)
 
     @property
     def window(self) -> np.ndarray:
@@ -368,7 +372,6 @@ def roll(
         if target is None:
             target = unloaded - deflection
         fixed_height = target
-        data.ctrl[actuator["height_servo"]] = target - unloaded  # slide from the reference
     weight = float(mujoco.mj_getTotalmass(model) - _drum_mass(model, drum)) * tyre.gravity
     dt = float(model.opt.timestep)
     every = max(1, round(options.record_interval / dt))
@@ -396,6 +399,13 @@ def roll(
         q = tread.forces(model, data, dt)
         if options.axle == "free":
             q[vert] += -(load - weight)  # with gravity on the masses: the road carries load
+        else:  # the held height is ramped in like the load (slide from the reference), the
+            # servo's static droop (load - weight) / kp fed forward
+            data.ctrl[actuator["height_servo"]] = (
+                0.5
+                * (1.0 - math.cos(math.pi * ramp))
+                * (fixed_height - unloaded - (options.load - weight) / _HEIGHT_GAIN)
+            )
         data.qfrc_applied[:] = q
         if k % every == 0 and counter["rec"] < n_rec:
             r = counter["rec"]
@@ -404,10 +414,11 @@ def roll(
             rec["fx"][r] = tread.last_fx
             rec["fz"][r] = tread.last_fz
             rec["afx"][r] = data.actuator_force[actuator["road_servo"]]
+            # The vertical force the tyre transmits to the axle (static: the road's Fz).
             rec["afz"][r] = (
-                data.actuator_force[actuator["height_servo"]]
+                weight - data.actuator_force[actuator["height_servo"]]
                 if options.axle == "fixed"
-                else -(load - weight)
+                else load
             )
             rec["z"][r] = unloaded + data.qpos[vert_q]
             rec["w"][r] = -data.qvel[spin]
@@ -478,6 +489,8 @@ def roll(
         steps=run.steps,
         timestep=dt,
         model=model,
+        final_qpos=data.qpos.copy(),
+        final_qvel=data.qvel.copy(),
     )
     return dataclasses.replace(result, steady=_is_steady(result))
 

@@ -17,10 +17,11 @@ from tyremjc.viz.plotting import new_figure
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
+    from tyremjc.sim.cleat import CleatResult
     from tyremjc.sim.rolling import RollResult
     from tyremjc.sim.slip import SlipCurve
 
-__all__ = ["plot_bode", "plot_campbell", "plot_roll", "plot_slip_curve"]
+__all__ = ["plot_bode", "plot_campbell", "plot_cleat", "plot_roll", "plot_slip_curve"]
 
 
 def plot_bode(
@@ -142,7 +143,36 @@ def plot_slip_curve(curve: SlipCurve) -> Figure:
     ax.set_ylabel("Fx [N]")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    ax.set_title(
-        f"longitudinal slip curve, Fz = {curve.load:g} N, R_e = {curve.effective_radius * 1e3:.2f} mm"
+    radius_mm = curve.effective_radius * 1e3
+    ax.set_title(f"longitudinal slip curve, Fz = {curve.load:g} N, R_e = {radius_mm:.2f} mm")
+    return fig
+
+
+def plot_cleat(result: CleatResult) -> Figure:
+    """Axle Fz and Fx against the axle position, and the spectra of their free ringing."""
+    fig = new_figure(10.0, 6.0)
+    (a, b), (c, d) = fig.subplots(2, 2)
+    o = result.options
+    x0 = o.cleat.x
+    for ax, y, label in ((a, result.fz, "axle Fz [N]"), (c, result.fx, "axle Fx [N]")):
+        ax.plot((result.x - x0) * 1e3, y, lw=0.8)
+        half = 0.5e3 * o.cleat.length
+        ax.axvspan(-half, half, color="tab:orange", alpha=0.3)
+        ax.set_xlim(-300.0, 1500.0)
+        ax.set_ylabel(label)
+        ax.set_xlabel("axle position relative to the cleat [mm]")
+        ax.grid(True, alpha=0.3)
+    for ax, name in ((b, "fz"), (d, "fx")):
+        f, s = result.spectrum(name)
+        keep = f <= 400
+        ax.plot(f[keep], s[keep], lw=0.8)
+        ax.set_xlabel("frequency [Hz] (free ringing after the cleat)")
+        ax.set_ylabel(f"|{name.upper()}| [N]")
+        ax.grid(True, alpha=0.3)
+    s = result.summary()
+    fig.suptitle(
+        f"cleat {o.cleat.height * 1e3:g} x {o.cleat.length * 1e3:g} mm ({o.cleat.shape}), "
+        f"{o.rig.speed * 3.6:g} km/h, {o.rig.load:g} N, axle {o.axle}: ringing "
+        f"{s['fz_dominant_hz']:.0f} / {s['fx_dominant_hz']:.0f} Hz"
     )
     return fig

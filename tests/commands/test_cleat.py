@@ -1,0 +1,47 @@
+"""`tyremjc cleat` from the command line."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tyremjc import cli
+
+KEYS = {
+    "fz_static_n",
+    "fz_peak_n",
+    "fz_min_n",
+    "fx_peak_n",
+    "fx_min_n",
+    "fz_dominant_hz",
+    "fx_dominant_hz",
+    "sim_time_s",
+    "wall_time_s",
+    "real_time_factor",
+}
+
+
+def test_cleat_json_keys_and_outputs(capsys, tmp_path):
+    out = tmp_path / "cleat"
+    assert cli.main(["cleat", "--out", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert KEYS <= set(summary)
+    suffixes = sorted(p.name.split("_m64", 1)[1] for p in out.iterdir())
+    assert suffixes == [".csv", ".npz", ".png", "_spectra.csv", "_summary.json"]
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--height-mm", "0"], "--height-mm must be in (0, inf)"),
+        (["--shape", "wedge"], "--shape must be one of ['box', 'cylinder']"),
+        (["--road", "drum"], "--road must be 'flat' for a cleat"),
+        (["--video", "x.avi"], "--video must end in .mp4 or .gif"),
+        (["--axle", "loose"], "axle must be one of ['fixed', 'free']"),
+    ],
+)
+def test_cleat_bad_input_is_one_line(capsys, argv, message):
+    assert cli.main(["cleat", *argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]

@@ -1,0 +1,66 @@
+"""Cleat tests (tyremjc.sim.cleat) against the loaded modes and in m."""
+
+from __future__ import annotations
+
+import pytest
+
+from tyremjc.build.scene import Cleat
+from tyremjc.params import TyreParams
+from tyremjc.sim import cleat
+from tyremjc.sim import loaded_modes
+from tyremjc.sim import rolling
+
+
+@pytest.fixture(scope="module")
+def params():
+    return TyreParams()
+
+
+@pytest.fixture(scope="module")
+def default(params):
+    return cleat.cleat_test(params)
+
+
+def test_fixed_axle_carries_the_load_before_the_cleat(default):
+    s = default.summary()
+    # The axle is held at the free roll's loaded radius: the static force is the load to
+    # the servo's and the speed's difference (measured +1.6 %).
+    assert s["fz_static_n"] == pytest.approx(3000.0, rel=0.03)
+    assert s["fz_peak_n"] > 1.5 * s["fz_static_n"]
+    assert s["fx_peak_n"] > 500 and s["fx_min_n"] < -500
+
+
+def test_longitudinal_ringing_is_the_loaded_rotational_mode(params, default):
+    # The free ringing of Fx after the cleat (42.0 Hz) against the peak of the loaded
+    # tyre's own longitudinal axle FRF (MuJoCo's linearisation plus the brush tread's,
+    # the tyre pressed at rest): measured 41.75 Hz (0.6 %); the issue asks 10 %.
+    modes = loaded_modes.loaded_modes(params, rolling.RollOptions(speed=40 / 3.6))
+    predicted = modes.frf_peak_hz("fx")
+    assert default.summary()["fx_dominant_hz"] == pytest.approx(predicted, rel=0.03)
+
+
+def test_peak_forces_converge_in_m(params):
+    # The issue's bound: m = 128 against 256 within 5 % (measured 0.7 % Fz, 0.2 % Fx).
+    runs = {
+        m: cleat.cleat_test(
+            params, cleat.CleatOptions(rig=rolling.RollOptions(speed=40 / 3.6).with_tyre(m=m))
+        ).summary()
+        for m in (128, 256)
+    }
+    for key in ("fz_peak_n", "fx_peak_n"):
+        assert runs[128][key] == pytest.approx(runs[256][key], rel=0.02), key
+    assert runs[128]["fx_dominant_hz"] == pytest.approx(runs[256]["fx_dominant_hz"], rel=0.02)
+
+
+@pytest.mark.parametrize(
+    ("changes", "pattern"),
+    [
+        ({"axle": "floating"}, r"axle must be one of \['fixed', 'free'\]"),
+        ({"lead": 0.05}, r"lead \(0.05 s\) must be at least 2 ramp \+ 0.1 s"),
+        ({"cleat": Cleat(height=0.2)}, r"cleat height must be at most"),
+        ({"rig": "fast"}, r"rig must be a RollOptions"),
+    ],
+)
+def test_bad_options_name_the_parameter(changes, pattern):
+    with pytest.raises((TypeError, ValueError), match=pattern):
+        cleat.CleatOptions(**changes)

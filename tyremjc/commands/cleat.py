@@ -1,0 +1,179 @@
+"""``tyremjc cleat``: the rolling tyre over a cleat (SAE J2730 style), axle forces, spectra."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import pathlib
+import tempfile
+
+import numpy as np
+
+from tyremjc.build.scene import Cleat
+from tyremjc.commands import params_from_args
+from tyremjc.commands import print_json
+from tyremjc.commands._rig import add_rig_arguments
+from tyremjc.commands._rig import options_from_args
+from tyremjc.sim import cleat as cleat_sim
+
+_VIDEO_SUFFIXES = (".mp4", ".gif")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "cleat",
+        help="roll over a cleat: axle force peaks and their ringing frequencies (J2730)",
+        description="Roll the loaded tyre over a cleat across the road (SAE J2730 style): "
+        "the axle held at the height that carries the load at rest (--axle fixed) or loaded "
+        "on a free slide; report the peak axle forces and the dominant frequencies of the "
+        "free ringing after the cleat.",
+    )
+    p.add_argument("--height-mm", type=float, default=10.0, help="cleat height [mm] (10)")
+    p.add_argument("--length-mm", type=float, default=20.0, help="cleat length [mm] (20)")
+    p.add_argument("--shape", default="box", help="box (sharp) or cylinder (rounded)")
+    p.add_argument("--axle", default="fixed", help="fixed (J2730) or free (default fixed)")
+    p.add_argument("--lead", type=float, default=0.3, help="rolling before the cleat [s]")
+    p.add_argument("--after", type=float, default=0.25, help="ringing after the cleat [s]")
+    add_rig_arguments(p)
+    p.set_defaults(speed_kmh=40.0)
+    p.add_argument("--video", metavar="PATH", default=None, help="render the pass (MP4, GIF)")
+    p.add_argument("--video-speed", type=float, default=0.05, help="playback speed (0.05)")
+    p.add_argument("--out", metavar="DIR", default=None, help="write series, spectra, plot")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(run=run)
+
+
+def _atomic_write(path: pathlib.Path, write) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -> list[str]:
+    """Series (CSV with units, npz), spectra (CSV), summary (JSON) and a plot, atomically."""
+    out.mkdir(parents=True, exist_ok=True)
+    cols = {"time_s": result.time, "x_m": result.x, "fz_n": result.fz, "fx_n": result.fx}
+    f, sz = result.spectrum("fz")
+    _, sx = result.spectrum("fx")
+
+    def table(path: str, columns: dict[str, np.ndarray]) -> None:
+        with open(path, "w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh)
+            w.writerow(columns)
+            for row in zip(*columns.values(), strict=True):
+                w.writerow([repr(float(v)) for v in row])
+
+    paths = [out / f"{stem}.csv", out / f"{stem}_spectra.csv", out / f"{stem}.npz"]
+    _atomic_write(paths[0], lambda p: table(p, cols))
+    _atomic_write(paths[1], lambda p: table(p, {"freq_hz": f, "fz_amp_n": sz, "fx_amp_n": sx}))
+
+    def npz(p: str) -> None:
+        with open(p, "wb") as fh:
+            np.savez_compressed(
+                fh,
+                **cols,
+                freq_hz=f,
+                fz_amp_n=sz,
+                fx_amp_n=sx,
+                summary=json.dumps(result.summary()),
+            )
+
+    _atomic_write(paths[2], npz)
+    summary_path = out / f"{stem}_summary.json"
+    _atomic_write(
+        summary_path,
+        lambda p: pathlib.Path(p).write_text(json.dumps(result.summary(), indent=2) + "\n"),
+    )
+    from tyremjc.viz import charts
+    from tyremjc.viz import plotting
+
+    plot = out / f"{stem}.png"
+    plotting.save_figure(charts.plot_cleat(result), plot)
+    return [str(p) for p in (*paths, summary_path, plot)]
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    if args.video is not None and not args.video.lower().endswith(_VIDEO_SUFFIXES):
+        raise ValueError(f"--video must end in .mp4 or .gif, got {args.video!r}.")
+    if (
+        args.out is not None
+        and pathlib.Path(args.out).exists()
+        and not pathlib.Path(args.out).is_dir()
+    ):
+        raise ValueError(f"--out {args.out!r} exists and is not a folder.")
+    for flag, value in (("--height-mm", args.height_mm), ("--length-mm", args.length_mm)):
+        if not (np.isfinite(value) and value > 0):
+            raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
+    if args.shape not in ("box", "cylinder"):
+        raise ValueError(f"--shape must be one of ['box', 'cylinder'], got {args.shape!r}.")
+    if args.road != "flat":
+        raise ValueError("--road must be 'flat' for a cleat (a cleat on a drum is not built yet).")
+    params = params_from_args(args)
+    fields = {}
+    if args.video is not None:
+        fields["qpos_interval"] = args.video_speed / 30.0
+    rig = options_from_args(args, **fields)
+    options = cleat_sim.CleatOptions(
+        rig=rig,
+        cleat=Cleat(height=args.height_mm * 1e-3, length=args.length_mm * 1e-3, shape=args.shape),
+        axle=args.axle,
+        lead=args.lead,
+        after=args.after,
+    )
+    result = cleat_sim.cleat_test(params, options)
+    summary = result.summary()
+    stem = (
+        f"cleat_{args.height_mm:g}x{args.length_mm:g}mm_{args.shape}_{args.speed_kmh:g}kmh_"
+        f"{args.load_n:g}N_{args.axle}_m{rig.tyre.m}"
+    )
+    if args.out is not None:
+        summary["out"] = write_outputs(result, pathlib.Path(args.out), stem)
+    if args.video is not None:
+        from tyremjc.viz import render
+
+        run = result.roll
+        frames = render.render_trajectory(
+            run.model,
+            run.qpos,
+            run.qpos_time,
+            30.0,
+            args.video_speed,
+            options=render.RenderOptions(track="rim_x", margin=1.6),
+            caption=f"cleat {args.height_mm:g} x {args.length_mm:g} mm, {args.speed_kmh:g} km/h",
+        )
+        render.write_video(args.video, frames, 30.0)
+        summary["video"] = args.video
+    if args.json:
+        print_json(summary)
+        return 0
+    print(
+        f"cleat {args.height_mm:g} x {args.length_mm:g} mm ({args.shape}), "
+        f"{args.speed_kmh:g} km/h, {args.load_n:g} N, axle {args.axle}: "
+        f"{rig.tyre.belt.value} m = {rig.tyre.m} ({rig.tyre.formulation})"
+    )
+    rows = [
+        ("Fz static", f"{summary['fz_static_n']:.0f} N"),
+        ("Fz peak / min", f"{summary['fz_peak_n']:.0f} / {summary['fz_min_n']:.0f} N"),
+        ("Fx peak / min", f"{summary['fx_peak_n']:.0f} / {summary['fx_min_n']:.0f} N"),
+        (
+            "ringing Fz / Fx",
+            f"{summary['fz_dominant_hz']:.1f} / {summary['fx_dominant_hz']:.1f} Hz",
+        ),
+        ("simulated / wall", f"{summary['sim_time_s']:.3f} s / {summary['wall_time_s']:.2f} s"),
+    ]
+    for name, value in rows:
+        print(f"  {name:<18} {value}")
+    for path in summary.get("out", []):
+        print(f"  wrote {path}")
+    if "video" in summary:
+        print(f"  wrote {summary['video']}")
+    return 0
