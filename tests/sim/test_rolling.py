@@ -72,14 +72,16 @@ def test_rolling_resistance_converged_in_m(params, free):
 def test_slip_curve_shape(params):
     base = rolling.RollOptions(duration=0.5)
     curve = slip.slip_curve(params, base, np.array([-0.2, -0.01, 0.0, 0.01, 0.2]), workers=2)
+    # The slip stiffness's own points (+-0.005) against the curve's (+-0.01): linear there.
+    assert curve.slip_stiffness == pytest.approx((curve.fx[3] - curve.fx[1]) / 0.02, rel=0.05)
     fx = dict(zip(curve.slip_ratio.round(3), curve.fx, strict=True))
     assert curve.steady.all()
     # kappa = 0 is free rolling (the radius came from a free roll): Fx = -rolling resistance.
     assert fx[0.0] == pytest.approx(curve.free_fx, abs=2.0)
     # Odd about the free-rolling point (measured 3.1 % at +-0.01).
     assert fx[0.01] - fx[0.0] == pytest.approx(-(fx[-0.01] - fx[0.0]), rel=0.06)
-    # Slip stiffness 10..30 Fz (measured 19.4 Fz), below the rigid-carcass brush's k L^2 / 2
-    # with the measured contact length (the belt's compliance): measured 0.93 of it.
+    # Slip stiffness 10..30 Fz (measured 20.0 Fz), below the rigid-carcass brush's k L^2 / 2
+    # with the measured contact length (the belt's compliance): measured 0.96 of it.
     c = curve.slip_stiffness
     assert 10 * 3000 < c < 30 * 3000
     free = rolling.roll(params, base)

@@ -57,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     print(
         f"slip curve: {args.speed_kmh:g} km/h, {args.load_n:g} N, R_e = "
         f"{curve.effective_radius * 1e3:.3f} mm; slip stiffness "
-        + ("-" if stiffness is None else f"{stiffness:.0f} N ({stiffness / args.load_n:.1f} Fz)")
+        + f"{stiffness:.0f} N ({stiffness / args.load_n:.1f} Fz)"
         + f", peak Fx {curve.peak_fx:.0f} N ({curve.wall_time:.1f} s)"
     )
     print(f"{'kappa':>8} {'Fx [N]':>10} {'Fz [N]':>10} {'steady':>7}")

@@ -20,7 +20,10 @@ from tyremjc.params import TyreParams
 from tyremjc.sim.rolling import RollOptions
 from tyremjc.sim.rolling import roll
 
-__all__ = ["SlipCurve", "parse_slips", "slip_curve"]
+__all__ = ["STIFFNESS_STEP", "SlipCurve", "parse_slips", "slip_curve"]
+
+#: Slip ratio of the two extra points of the slip stiffness (a central difference) [-].
+STIFFNESS_STEP = 0.005
 
 
 def parse_slips(text: str) -> np.ndarray:
@@ -58,6 +61,8 @@ class SlipCurve:
         free_fx: Fx in free rolling (minus the rolling resistance) [N].
         load: Vertical load [N]; friction: tread-road friction coefficient [-].
         wall_time: Wall-clock time of the whole curve [s].
+        stiffness_fx: Fx at kappa = -+STIFFNESS_STEP, the two extra points of the slip
+            stiffness, shape (2,) [N].
     """
 
     slip_ratio: np.ndarray
@@ -69,14 +74,12 @@ class SlipCurve:
     load: float
     friction: float
     wall_time: float
+    stiffness_fx: np.ndarray
 
     @property
     def slip_stiffness(self) -> float:
-        """dFx/dkappa at kappa = 0: slope of the points with |kappa| <= 0.02 [N]."""
-        small = np.abs(self.slip_ratio) <= 0.02 + 1e-12
-        if np.count_nonzero(small) < 2:
-            raise ValueError("the slip stiffness needs at least two points with |kappa| <= 0.02.")
-        return float(np.polyfit(self.slip_ratio[small], self.fx[small], 1)[0])
+        """dFx/dkappa at kappa = 0, central difference over -+STIFFNESS_STEP [N]."""
+        return float((self.stiffness_fx[1] - self.stiffness_fx[0]) / (2 * STIFFNESS_STEP))
 
     @property
     def peak_fx(self) -> float:
@@ -85,10 +88,7 @@ class SlipCurve:
 
     def summary(self) -> dict[str, object]:
         """JSON-ready values (keys of ``tyremjc slip-curve --json``)."""
-        try:
-            stiffness: float | None = self.slip_stiffness
-        except ValueError:
-            stiffness = None
+        stiffness = self.slip_stiffness
         return {
             "slip_ratio": self.slip_ratio.tolist(),
             "fx_n": self.fx.tolist(),
@@ -135,9 +135,10 @@ def slip_curve(
     start = time.perf_counter()
     free = roll(params, options.replace(spin="free"))
     radius = options.speed / free.mean("spin_speed")
+    kappas = [*slips.tolist(), -STIFFNESS_STEP, STIFFNESS_STEP]
     jobs = [
         (params, options.replace(spin="slip", slip_ratio=float(k), effective_radius=radius))
-        for k in slips
+        for k in kappas
     ]
     workers = min(workers or os.cpu_count() or 1, len(jobs))
     if workers <= 1:
@@ -146,11 +147,13 @@ def slip_curve(
         with concurrent.futures.ProcessPoolExecutor(max_workers=workers) as pool:
             out = list(pool.map(_point, jobs))
     fx, fz, steady = (np.array(v) for v in zip(*out, strict=True))
+    k = slips.size
     return SlipCurve(
         slip_ratio=slips,
-        fx=fx,
-        fz=fz,
-        steady=steady.astype(bool),
+        fx=fx[:k],
+        fz=fz[:k],
+        steady=steady[:k].astype(bool),
+        stiffness_fx=fx[k:],
         effective_radius=float(radius),
         free_fx=free.mean("fx"),
         load=options.load,

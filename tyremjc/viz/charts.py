@@ -133,12 +133,9 @@ def plot_slip_curve(curve: SlipCurve) -> Figure:
     for sign in (1, -1):
         ax.axhline(sign * mu_fz, color="tab:red", lw=0.8, ls="--")
     ax.text(curve.slip_ratio.min(), 0.92 * mu_fz, "mu Fz", color="tab:red")
-    try:
-        c = curve.slip_stiffness
-        k = np.linspace(-0.05, 0.05, 3)
-        ax.plot(k, curve.free_fx + c * k, "k:", label=f"slip stiffness {c / 1e3:.1f} kN")
-    except ValueError:
-        pass
+    c = curve.slip_stiffness
+    k = np.linspace(-0.05, 0.05, 3)
+    ax.plot(k, curve.free_fx + c * k, "k:", label=f"slip stiffness {c / 1e3:.1f} kN")
     ax.set_xlabel("slip ratio kappa [-] (driving +)")
     ax.set_ylabel("Fx [N]")
     ax.grid(True, alpha=0.3)
