@@ -25,6 +25,7 @@ from tyremjc.build.tyre import build_spec
 from tyremjc.params import TyreParams
 from tyremjc.sim import stepping
 from tyremjc.theory import elements
+from tyremjc.theory import fe
 from tyremjc.theory import modeid
 
 FORMULATIONS = (
@@ -39,14 +40,82 @@ FORMULATIONS = (
 # model, m = 32..512 (docs/performance.md): inextensibility stiffens n = 1 by 0.15 %;
 # relrot alone (S = 3)
 # 0.05 %; the automatic relrot scale with inextensibility 0.42 % at m = 32 (S = 59).
+# (The sms formulations are pinned instead: _SMS_RADIAL_ERRORS.)
 _RADIAL_RTOL = {
     "inextensible": 2.0e-3,
     "relrot": 1.0e-3,
     "inextensible+relrot": 5.0e-3,
-    # The automatic sms cap lowers the worst radial mode (n = 10) by SMS_ACCURACY = 1 %.
-    "sms": 1.0e-2 + 1e-6,
-    "inextensible+sms": 1.0e-2 + 1e-6,
 }
+# The radial errors of the sms formulations, f_sms / f_exact - 1 for n = 0..10, as
+# measured by test_sms_radial_errors_are_the_recorded_ones' own route: the MuJoCo sms
+# model's modes (formulation_modes.model_modes: mjd_inverseFD's K and M plus the solver's
+# inertia of the rows) against the exact lumped belt of tyremjc.theory.fe (Bloch). The
+# automatic cap was bisected to SMS_ACCURACY = 1 % at n = 10 (m <= 256) and raised to the
+# floor at m = 512. Tolerance: 3x the measured discrepancy between that route and the
+# Bloch prediction of tyremjc.build.spectrum (radial_errors), an independent second route.
+# ("inextensible+sms", 512) was recorded with the same route once (14.7 s, too slow for
+# the suite); the test checks the Bloch route against it.
+# A table of numbers, four a line:
+# fmt: off
+_SMS_RADIAL_ERRORS = {
+    ("sms", 32): (
+        [-8.2345241736e-13, -8.5241005181e-06, -1.2968674809e-05, -6.6614411980e-05,
+         -2.3495077022e-04, -6.0881590921e-04, -1.3030694101e-03, -2.4520560832e-03,
+         -4.2003068901e-03, -6.6843755707e-03, -9.9999910702e-03],
+        2e-12,  # measured 6.2e-13
+    ),
+    ("sms", 64): (
+        [-1.3744561045e-13, -8.1498181399e-06, -1.2425970793e-05, -6.3747252569e-05,
+         -2.2467389339e-04, -5.8249834060e-04, -1.2491006428e-03, -2.3595809788e-03,
+         -4.0701319555e-03, -6.5546916867e-03, -9.9999915841e-03],
+        4.5e-12,  # measured 1.6e-12
+    ),
+    ("sms", 128): (
+        [5.2158277697e-13, -8.1410583704e-06, -1.2418788826e-05, -6.3686618989e-05,
+         -2.2439569012e-04, -5.8172399428e-04, -1.2474705892e-03, -2.3567946953e-03,
+         -4.0662908435e-03, -6.5509938778e-03, -9.9999953156e-03],
+        3e-11,  # measured 1.0e-11
+    ),
+    ("sms", 256): (
+        [1.8112178424e-12, -8.1415034804e-06, -1.2420967464e-05, -6.3691630232e-05,
+         -2.2439598752e-04, -5.8170504695e-04, -1.2474127729e-03, -2.3566806544e-03,
+         -4.0661228851e-03, -6.5508273519e-03, -9.9999955204e-03],
+        6e-11,  # measured 2.0e-11
+    ),
+    ("sms", 512): (
+        [1.5149126398e-10, -3.5012939807e-06, -5.3491884850e-06, -2.7470709235e-05,
+         -9.6817233621e-05, -2.5106922976e-04, -5.3870930902e-04, -1.0187305102e-03,
+         -1.7602519113e-03, -2.8419339679e-03, -4.3511133372e-03],
+        6e-11,  # measured 2.1e-11
+    ),
+    ("inextensible+sms", 32): (
+        [-1.6727730312e-12, 1.4765539284e-03, 5.9676121837e-04, 2.4683523877e-04,
+         -4.2367514426e-05, -4.7908534339e-04, -1.2110983623e-03, -2.3849538954e-03,
+         -4.1507282242e-03, -6.6478459411e-03, -9.9736405228e-03],
+        3e-12,  # measured 1.0e-12
+    ),
+    ("inextensible+sms", 64): (
+        [1.2601031329e-12, 1.4641053862e-03, 5.9637831012e-04, 2.5719718095e-04,
+         -1.9949427101e-05, -4.3777034878e-04, -1.1401942198e-03, -2.2741009797e-03,
+         -4.0010137255e-03, -6.4976391909e-03, -9.9522870557e-03],
+        7e-12,  # measured 2.4e-12
+    ),
+    ("inextensible+sms", 128): (
+        [-2.4341639815e-12, 1.4610138437e-03, 5.9619029244e-04, 2.5913452128e-04,
+         -1.6627673113e-05, -4.3321670798e-04, -1.1342735718e-03, -2.2666378913e-03,
+         -3.9921849392e-03, -6.4886940074e-03, -9.9468247902e-03],
+        1.2e-12,  # measured 4.0e-13
+    ),
+    ("inextensible+sms", 512): (
+        [-8.2501339094e-11, 1.4600494773e-03, 6.0041679283e-04, 2.9401416531e-04,
+         1.1036264283e-04, -1.0266530886e-04, -4.2520284102e-04, -9.2782614486e-04,
+         -1.6848708106e-03, -2.7776915775e-03, -4.2951504059e-03],
+        3.2e-10,  # measured 1.07e-10
+    ),
+}
+# fmt: on
+# Cases whose MuJoCo route is too slow for the suite (see above).
+_SMS_RECORDED_ONLY = {("inextensible+sms", 512)}
 # The issue's acceptance criterion.
 _ISSUE_RTOL = 2e-2
 # Impedance of the largest sms inertia ratio allowed, x / (1 + x) with x = 5000.
@@ -304,16 +373,29 @@ def test_sms_cap_below_the_floor_is_refused(params):
 
 @pytest.mark.parametrize(("m", "raised"), [(256, False), (512, True)])
 def test_sms_automatic_cap_is_raised_to_the_floor_at_large_m(params, m, raised):
+    # The errors themselves are pinned by test_sms_radial_errors_are_the_recorded_ones.
     config = TyreModelConfig(m=m, formulation="sms")
     floor = bloch.selective_cap_floor(params, config)
     assert (bloch.selective_cap(params, config) == floor) is raised
-    assert np.abs(bloch.radial_errors(params, config)).max() <= form.SMS_ACCURACY + 1e-6
 
 
 # Modal accuracy ------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("formulation", FORMULATIONS)
+@pytest.mark.parametrize(("formulation", "m"), list(_SMS_RADIAL_ERRORS))
+def test_sms_radial_errors_are_the_recorded_ones(params, formulation, m):
+    recorded, atol = _SMS_RADIAL_ERRORS[formulation, m]
+    config = TyreModelConfig(m=m, formulation=formulation)
+    exact = fe.bloch_spectrum(params, "beamstring", m, mass="lumped").freq_hz[:11, 0]
+    if (formulation, m) not in _SMS_RECORDED_ONLY:
+        modes = fmodes.model_modes(build_model(params, config), params, config)
+        n, f = modes.table.by_group("radial")
+        np.testing.assert_array_equal(n[:11], np.arange(11))
+        np.testing.assert_allclose(f[:11] / exact - 1.0, recorded, rtol=0, atol=atol)
+    np.testing.assert_allclose(bloch.radial_errors(params, config), recorded, rtol=0, atol=atol)
+
+
+@pytest.mark.parametrize("formulation", list(_RADIAL_RTOL))
 @pytest.mark.parametrize("m", [32, 64, 128, 512])
 def test_radial_modes_within_documented_tolerance(params, formulation, m):
     config = TyreModelConfig(m=m, formulation=formulation)

@@ -14,9 +14,13 @@ from tyremjc.build.config import TreadParams
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tendons import max_angular_frequency_bound
 from tyremjc.build.tyre import belt_dof_indices
+from tyremjc.build.tyre import belt_qpos_indices
 from tyremjc.build.tyre import build_model
 from tyremjc.build.tyre import build_spec
 from tyremjc.params import TyreParams
+from tyremjc.sim import statics
+from tyremjc.sim.rig import translational_dofs
+from tyremjc.sim.statics import STATIC_TYRE
 from tyremjc.theory import elements
 from tyremjc.theory import fe
 
@@ -226,20 +230,66 @@ def test_automatic_timestep_is_stable(params):
 
 
 def test_free_tyre_drops_and_stays_finite(params):
+    """A free tyre released 40 mm above the floor: free fall, impact, rest on the floor.
+
+    Independent checks: the fall against the closed form of MuJoCo's semi-implicit Euler
+    step under gravity, and the rest height against the quasi-static load-deflection curve
+    of tyremjc.sim.statics (rig mount, rim damper: a second method on the same tyre).
+    """
+    m = 16
     config = TyreModelConfig(
-        belt="beamstring", m=32, rim="free", contact=True, sidewall_damping=500.0, height=0.35
+        belt="beamstring", m=m, rim="free", contact=True, sidewall_damping=2000.0, height=0.35
     )
     model = build_model(params, config)
     data = mujoco.MjData(model)
-    touched = False
-    for _ in range(int(0.2 / model.opt.timestep)):
+    h, g, z0 = model.opt.timestep, config.gravity, 0.35
+    belt = belt_qpos_indices(model, m, 3)
+    bottom = params.radius + config.tread.radius  # axle height at first touch (m % 4 == 0)
+    # Free fall: rim and belt fall together, the belt undeformed; semi-implicit Euler
+    # (v += h a, then z += h v) gives z_n = z0 - g h^2 n (n + 1) / 2 exactly, which is the
+    # continuous z0 - g t^2 / 2 minus g h t / 2. Measured over the 3034 steps of the fall:
+    # rim height within 6.1e-16 m of it, velocity within 4.4e-14 m/s (round-off summed
+    # over the steps), belt coordinates 1.9e-18; tolerances 3x.
+    n = 0
+    fall_z, fall_v, fall_belt = [], [], []
+    while True:
         mujoco.mj_step(model, data)
-        touched |= data.ncon > 0
+        if data.ncon > 0:  # the contacts of the state before this step
+            break
+        n += 1
+        fall_z.append(data.qpos[2])
+        fall_v.append(data.qvel[2])
+        fall_belt.append(np.abs(data.qpos[belt]).max())
+    k = np.arange(1, n + 1)
+    np.testing.assert_allclose(fall_z, z0 - 0.5 * g * h * h * k * (k + 1), rtol=0, atol=1.8e-15)
+    np.testing.assert_allclose(fall_v, -g * h * k, rtol=0, atol=1.3e-13)
+    assert max(fall_belt) < 5.5e-18
+    # ... and it touches at the step the closed form predicts (the tread 40 mm down).
+    predicted = int(
+        np.argmax(z0 - 0.5 * g * h * h * np.arange(20000) * np.arange(1, 20001) < bottom)
+    )
+    assert n == predicted
+    np.testing.assert_allclose(n * h, np.sqrt(2 * (z0 - bottom) / g), rtol=0, atol=2 * h)
+    # Rest: every translational speed below 1e-3 m/s for 50 ms, in contact.
+    dofs = translational_dofs(model, m, config.rim)
+    since = None
+    while data.time < 2.0:
+        mujoco.mj_step(model, data)
+        if np.abs(data.qvel[dofs]).max() < 1e-3 and data.ncon > 0:
+            since = data.time if since is None else since
+            if data.time - since > 0.05:
+                break
+        else:
+            since = None
     assert np.all(np.isfinite(data.qpos))
     assert data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number == 0
-    # The tyre reached the floor and stays on it, not below.
-    assert touched
-    assert data.qpos[2] > params.radius * 0.8
+    assert since is not None and data.time < 1.5  # measured: at rest after 1.25 s
+    # The rim's weight (98.1 N; the belt's own weight goes to the floor directly) on the
+    # curve: measured 0.49608 mm against 0.49802 mm, -1.9 um; tolerance 6 um, 3x.
+    curve = statics.load_deflection(
+        params, [config.rim_params.mass * g], statics.StaticOptions(tyre=STATIC_TYRE.replace(m=m))
+    )
+    assert bottom - data.qpos[2] == pytest.approx(curve.deflection[0], abs=6e-6)
 
 
 @pytest.mark.parametrize(

@@ -46,9 +46,34 @@ def test_render_drop_writes_a_decodable_video(gl, tmp_path):
     assert len(video.read_video(path, size=(96, 64))) == 9
 
 
-def test_render_bad_input(capsys):
-    assert cli.main(["render", "inflate", "--pressure-kpa", "-1", "-o", "x.mp4"]) in (2, 4)
-    assert cli.main(["render", "inflate", "-m", "16", "-o", "x.avi"]) in (2, 4)
+def test_render_bad_input(gl, tmp_path, capsys):
+    # Bad input: exit status 2 and one line "tyremjc render: error: ..." on stderr (the
+    # line after the progress bars, which end in carriage returns).
+    argv = ["render", "inflate", "--pressure-kpa", "-1", "-o", str(tmp_path / "x.mp4")]
+    assert cli.main(argv) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err == "tyremjc render: error: --pressure-kpa must be > 0, got -1.0.\n"
+    path = str(tmp_path / "x.avi")
+    assert cli.main(["render", "inflate", "-m", "16", "-o", path]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert (
+        err.splitlines()[-1] == f"tyremjc render: error: -o must end in .mp4 or .gif, got {path!r}."
+    )
+    assert not (tmp_path / "x.avi").exists()
+
+
+def test_render_without_gl_exits_4_with_the_reason(monkeypatch, tmp_path, capsys):
+    def unavailable():
+        raise render.GLUnavailableError("no OpenGL here (test)")
+
+    monkeypatch.setattr(render, "check_gl", unavailable)
+    assert cli.main(["render", "inflate", "-m", "16", "-o", str(tmp_path / "x.mp4")]) == 4
+    out, err = capsys.readouterr()
+    assert out == "tyremjc render: no OpenGL here (test)\n"
+    assert err == ""
+    assert not (tmp_path / "x.mp4").exists()
 
 
 @pytest.mark.slow

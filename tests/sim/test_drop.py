@@ -25,19 +25,24 @@ from tyremjc.theory import elements
 from tyremjc.theory import fe
 
 # A small drop of the exact model: m = 16 keeps it near 1 s of wall time; the rest is the
-# default drop. The default formulation (sms) is checked against it separately.
+# default drop. The default formulation (sms) is checked against the exact model at m = 32
+# and at the default m = 64 (the README's numbers).
 _M = 16
 # With damping, the total energy (kinetic + springs + gravity + axle-load potential) may
 # only rise after the impact by what the soft contact returns: at most the work stored in
-# the contact penetration, below peak force x max penetration (about 4 J here). Measured:
-# about 1e-3 J. Stated bound: 0.02 J, a 4e-4 fraction of the 50 J dropped.
-_ENERGY_RISE_TOL_J = 0.02
+# the contact penetration, below peak force x max penetration (about 4 J here). Measured
+# at m = 16 (exact): 1.17e-3 J; bound 3.5e-3 J, 3x.
+_ENERGY_RISE_TOL_J = 3.5e-3
+# Before the impact the measured rise is exactly 0.0 J (damping only takes energy out);
+# allow round-off of the 50 J total.
+_ENERGY_ROUNDOFF_J = 1e-9
 # Deepest tread penetration allowed: the default contact (timeconst 0.5 ms, impedance
-# 0.01 -> 0.95 over 0.3 mm) measured 0.48 mm at a 7.9 kN peak.
+# 0.01 -> 0.95 over 0.3 mm) measured 0.482 mm at a 7.9 kN peak (m = 16); bound 2.1x.
 _MAX_PENETRATION_M = 1.0e-3
-# Rest tolerance 1e-3 m/s leaves a residual vibration of the ~21 Hz wheel-hop mode of at
-# most v / omega = 8 um; the curve is interpolated between loads 250 N apart.
-_STATIC_DEFLECTION_ATOL_M = 2.0e-5
+# The drop's static deflection against the quasi-static load-deflection curve (rig mount,
+# rim damper, rest tolerance 1e-4 m/s): measured +3.7 um at m = 16 (the drop's rest
+# tolerance 1e-3 m/s leaves a residual wheel-hop vibration); tolerance 11 um, 3x.
+_STATIC_DEFLECTION_ATOL_M = 1.1e-5
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +52,12 @@ def params() -> TyreParams:
 
 @pytest.fixture(scope="module")
 def result(params) -> drop.DropResult:
-    return drop.drop_test(params, DropOptions(tyre=DROP_TYRE.replace(m=_M, formulation="exact")))
+    # qpos frames at every record (the same grid, 1e-4 s rounded to steps), for the
+    # independent penetration check.
+    options = DropOptions(
+        tyre=DROP_TYRE.replace(m=_M, formulation="exact"), qpos_interval=DropOptions.record_interval
+    )
+    return drop.drop_test(params, options)
 
 
 def test_default_drop_settles_and_is_finite(result):
@@ -71,9 +81,9 @@ def test_energy_does_not_rise_after_impact(result):
     rise = after - np.minimum.accumulate(after)
     assert rise.max() < _ENERGY_RISE_TOL_J
     # Before the impact the axle load drags the belt along, and the sidewall dampers take a
-    # little energy (about 0.2 J) out of its oscillation: no rise there either.
+    # little energy (about 0.2 J) out of its oscillation: no rise there (measured 0.0 J).
     before = energy[: first + 1]
-    assert np.max(before - np.minimum.accumulate(before)) < _ENERGY_RISE_TOL_J
+    assert np.max(before - np.minimum.accumulate(before)) < _ENERGY_ROUNDOFF_J
     # And the drop dissipated the energy it fell: at least (weight + load) x height.
     weight = (result.options.tyre.rim_params.mass + _belt_mass(result.params, _M)) * 9.81
     fallen = (weight + result.options.axle_load) * result.options.height
@@ -194,7 +204,62 @@ def test_contact_state_matches_mj_contact_force(params, cone):
     assert state.point_extent == np.ptp(xs)
 
 
-def test_tread_never_penetrates_too_deep(result):
+def _tread_penetration(params, options, qpos):
+    """Deepest tread penetration below the floor z = 0 from the joint coordinates alone.
+
+    Written from the model's definition (DESIGN.md, tyremjc.build.tyre docstring), not
+    from MuJoCo's kinematics or collision: node i at its angle theta_i = 2 pi i / m sits at
+    (R + u_r) e_r + u_theta e_theta in the rim frame; its tread capsule runs half a chord
+    to each side along the belt tangent turned by the cross-section rotation phi (positive
+    from +x towards +z), e_theta(theta_i + phi); the rim frame is the free joint's
+    position and quaternion. A capsule's lowest point is one of its ends, minus the tread
+    radius.
+    """
+    m = options.tyre.m
+    model = drop.drop_model(params, options)
+    free = model.jnt_qposadr[model.joint(names.RIM_FREE_JOINT).id]
+    idx = np.array(
+        [
+            [model.jnt_qposadr[model.joint(names.node_joint_name(i, k)).id] for k in _KINDS]
+            for i in range(m)
+        ]
+    )
+    theta = 2 * np.pi * np.arange(m) / m
+    half = params.radius * np.sin(np.pi / m)
+    depth = np.zeros(len(qpos))
+    for j, q in enumerate(qpos):
+        w, x, y, z = q[free + 3 : free + 7] / np.linalg.norm(q[free + 3 : free + 7])
+        # Third row of the rotation matrix of the unit quaternion (w, x, y, z).
+        row_z = np.array([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)])
+        u_r, u_t, phi = q[idx[:, 0]], q[idx[:, 1]], q[idx[:, 2]]
+        node_x = (params.radius + u_r) * np.cos(theta) - u_t * np.sin(theta)
+        node_z = (params.radius + u_r) * np.sin(theta) + u_t * np.cos(theta)
+        ax_x, ax_z = -np.sin(theta + phi), np.cos(theta + phi)
+        lowest = np.inf
+        for sign in (-1.0, 1.0):
+            end_z = (
+                q[free + 2]
+                + row_z[0] * (node_x + sign * half * ax_x)
+                + row_z[2] * (node_z + sign * half * ax_z)
+            )
+            lowest = min(lowest, end_z.min())
+        depth[j] = max(0.0, options.tyre.tread.radius - lowest)
+    return depth
+
+
+_KINDS = ("radial", "tangential", "rotation")
+
+
+def test_tread_never_penetrates_too_deep(result, params):
+    # Independent: the penetration recomputed from the recorded qpos at every record (the
+    # same states) with the geometry written out in _tread_penetration. Measured: equal
+    # within 9.4e-17 m over 6184 records (max 0.482 mm); tolerance 3e-16 m, 3x. A tread
+    # that turns the wrong way with phi misses by millimetres.
+    n = len(result.time)
+    np.testing.assert_array_equal(result.qpos_time[:n], result.time)
+    expected = _tread_penetration(params, result.options, result.qpos[:n])
+    assert expected.max() > 0.3e-3  # the check sees the impact
+    np.testing.assert_allclose(result.penetration, expected, rtol=0, atol=3e-16)
     assert result.penetration.max() < _MAX_PENETRATION_M
     assert result.summary()["max_penetration_m"] == result.penetration.max()
 
@@ -202,14 +267,16 @@ def test_tread_never_penetrates_too_deep(result):
 def test_static_state_carries_the_weight(result, params):
     belt_weight = _belt_mass(params, _M) * 9.81
     expected = result.static_load + belt_weight
-    # The residual wheel-hop vibration at the rest tolerance moves the ground force by a
-    # few newtons (8 um x 4e5 N/m).
-    assert result.footprint.sum() == pytest.approx(expected, abs=5.0)
+    # The residual wheel-hop vibration at the rest tolerance moves the ground force by up
+    # to a few newtons (8 um x 4e5 N/m). Measured +0.474 N; tolerance 1.4 N, 3x.
+    assert result.footprint.sum() == pytest.approx(expected, abs=1.4)
     # Free mount, symmetric drop: the footprint is mirror-symmetric about the axle.
+    # Measured: equal within 1.4e-9 N (the 126 N side nodes; 1916 N under the axle);
+    # tolerance 4.2e-9 N, 3x.
     mirror = {round(x, 9): f for x, f in zip(result.footprint_x, result.footprint, strict=True)}
     for x, f in zip(result.footprint_x, result.footprint, strict=True):
         if f > 0:
-            assert mirror[round(-x, 9)] == pytest.approx(f, rel=1e-6, abs=1e-6)
+            assert mirror[round(-x, 9)] == pytest.approx(f, rel=0.0, abs=4.2e-9)
     assert result.contact_length > 0
     assert 0 < result.contact_point_length <= result.contact_length + 2 * result.params.radius
 
@@ -229,9 +296,8 @@ def test_rig_mount_gives_the_same_rest_state(result, params):
         params, DropOptions(tyre=DROP_TYRE.replace(m=_M, formulation="exact", rim="rig"))
     )
     assert rig.settled
-    assert rig.static_deflection == pytest.approx(
-        result.static_deflection, abs=_STATIC_DEFLECTION_ATOL_M
-    )
+    # Measured: rig - free = -1.4 um (each within its rest tolerance); tolerance 4.3 um, 3x.
+    assert rig.static_deflection == pytest.approx(result.static_deflection, abs=4.3e-6)
 
 
 def test_elastic_energy_is_the_fe_quadratic_form(params):
@@ -447,11 +513,23 @@ def test_fast_formulation_drop_settles_near_the_exact_one():
     )
     assert fast.summary()["formulation"] == "inextensible+relrot+jointdamp"  # canonical
     assert fast.timestep > 5 * exact.timestep
-    # Static load carried by the ground the same (rim + load + belt weight).
-    np.testing.assert_allclose(fast.footprint.sum(), exact.footprint.sum(), rtol=2e-3)
-    # relrot lets the tread turn with the relative rotation: the deflection differs by
-    # up to about 20 % (docs/performance.md).
-    assert abs(fast.static_deflection / exact.static_deflection - 1) < 0.25
+    # Static load carried by the ground the same (rim + load + belt weight): measured
+    # -4.05e-4 relative (each rest state within its tolerance); tolerance 1.2e-3, 3x.
+    np.testing.assert_allclose(fast.footprint.sum(), exact.footprint.sum(), rtol=1.2e-3)
+    # Independent of the exact model: the fast drop's rest state is on the fast model's own
+    # quasi-static load-deflection curve. Measured +1.65 um; tolerance 5 um, 3x.
+    curve = statics.load_deflection(
+        TyreParams(),
+        [1750.0, 2000.0, 2250.0, 2500.0],
+        statics.StaticOptions(tyre=statics.STATIC_TYRE.replace(m=_M, formulation="fast")),
+    )
+    assert fast.static_deflection == pytest.approx(curve.deflection_at(fast.static_load), abs=5e-6)
+    # relrot lets the tread turn with the relative rotation: the fast tyre is stiffer.
+    # Recorded (this test, m = 16): static deflection 4.652 mm vs 5.006 mm, -7.06 %. The
+    # two rest states are each within 3.7 um (exact) and 1.7 um (fast) of their curves, a
+    # ratio uncertainty of 1.1e-3; tolerance 3.3e-3, 3x.
+    ratio = fast.static_deflection / exact.static_deflection - 1
+    assert ratio == pytest.approx(-0.0706, abs=3.3e-3)
     with pytest.raises(ValueError, match="formulation"):
         DropOptions(tyre=DROP_TYRE.replace(formulation="quantum"))
 
@@ -459,9 +537,11 @@ def test_fast_formulation_drop_settles_near_the_exact_one():
 def test_default_formulation_is_sms_and_reproduces_the_exact_drop(params):
     """The default drop formulation (issue 9) against the exact model at m = 32.
 
-    Measured: peak force +0.6 %, maximum deflection +0.4 %, static deflection -0.01 %,
-    settling within 1 ms; the contact-limited step (2.2e-4 s) lets the tread penetrate
-    1.5 mm at this coarse m (0.3 mm at m = 64).
+    Measured: peak force +0.590 % (8644.9 vs 8594.2 N), maximum deflection +0.359 %,
+    static deflection -0.0083 %, settling 1.2 ms later; the contact-limited step
+    (2.2e-4 s) lets the tread penetrate 1.55 mm at this coarse m (0.31 mm at m = 64).
+    Tolerances: 1.0 %, 1.0 %, 2.5e-4 and 3 ms (1.7x, 2.8x, 3.0x, 2.5x); penetration 2 mm
+    (1.3x).
     """
     assert str(DropOptions().tyre.formulation) == "sms"
     exact = drop.drop_test(params, DropOptions(tyre=DROP_TYRE.replace(m=32, formulation="exact")))
@@ -470,19 +550,97 @@ def test_default_formulation_is_sms_and_reproduces_the_exact_drop(params):
     assert sms.timestep > 10 * exact.timestep
     np.testing.assert_allclose(sms.peak_force, exact.peak_force, rtol=0.01)
     np.testing.assert_allclose(sms.max_deflection, exact.max_deflection, rtol=0.01)
-    np.testing.assert_allclose(sms.static_deflection, exact.static_deflection, rtol=0.002)
-    assert abs(sms.settle_time - exact.settle_time) < 0.01
+    np.testing.assert_allclose(sms.static_deflection, exact.static_deflection, rtol=2.5e-4)
+    assert abs(sms.settle_time - exact.settle_time) < 3e-3
     assert sms.bounce_count == exact.bounce_count
     assert sms.penetration.max() < 2e-3
 
 
-def test_sms_default_drop_keeps_the_energy_balance(params):
-    """The default drop (m = 64, sms): energy never rises after impact by more than the
-    exact model's bound, with the rows' inertia counted (formulations.sms_inertia).
-
-    Measured: 2.1e-3 J (exact: 2.1e-3 J). The rows' kinetic energy peaks at 0.076 J at
-    impact (of 46 J); at m = 32 the deeper tread penetration returns 0.18 J at impact.
-    """
-    result = drop.drop_test(params, DropOptions(duration=0.6))
+def _rise_after_impact(result: drop.DropResult) -> float:
     after = result.total_energy[int(np.argmax(result.n_contacts > 0)) :]
-    assert (after - np.minimum.accumulate(after)).max() < _ENERGY_RISE_TOL_J
+    return float((after - np.minimum.accumulate(after)).max())
+
+
+@pytest.fixture(scope="module")
+def exact64(params) -> drop.DropResult:
+    """The default drop (m = 64) with the exact formulation: the reference, ~15-18 s."""
+    return drop.drop_test(params, DropOptions(tyre=DROP_TYRE.replace(formulation="exact")))
+
+
+@pytest.fixture(scope="module")
+def sms64(params) -> drop.DropResult:
+    """The default drop: m = 64, the sms formulation."""
+    return drop.drop_test(params, DropOptions())
+
+
+def test_default_drop_sms_reproduces_the_exact_one_at_m64(exact64, sms64, params):
+    """The README's drop table: sms (default) vs exact at m = 64, "within 0.1 %".
+
+    Measured (this test; the README rounds them): peak force 8536.70 vs 8540.71 N
+    (-4.70e-4), maximum deflection 17.7357 vs 17.7180 mm (+9.99e-4), static deflection
+    5.71010 vs 5.70990 mm (+3.50e-5), settling at 0.790470 vs 0.790469 s, 2 bounces each,
+    contact over 3 nodes (58.9 mm), rim-height histories within 0.240 mm.
+    """
+    assert str(sms64.options.tyre.formulation) == "sms"
+    assert exact64.options.tyre.m == sms64.options.tyre.m == 64
+    assert exact64.settled and sms64.settled
+    # Tolerances 3x the measured differences.
+    np.testing.assert_allclose(sms64.peak_force, exact64.peak_force, rtol=1.4e-3)
+    np.testing.assert_allclose(sms64.max_deflection, exact64.max_deflection, rtol=3.0e-3)
+    np.testing.assert_allclose(sms64.static_deflection, exact64.static_deflection, rtol=1.05e-4)
+    # The README's "within 0.1 %" (peak force, deflections, settling), as stated.
+    for a, b in (
+        (sms64.peak_force, exact64.peak_force),
+        (sms64.max_deflection, exact64.max_deflection),
+        (sms64.static_deflection, exact64.static_deflection),
+        (sms64.settle_time, exact64.settle_time),
+    ):
+        assert abs(a / b - 1) < 1e-3
+    # Settling is detected on the rest checks' grid (about every 1 ms of simulated time,
+    # 1.08 ms for sms): equal to within one check.
+    assert abs(sms64.settle_time - exact64.settle_time) <= 1.1e-3
+    assert sms64.bounce_count == exact64.bounce_count == 2
+    for r in (exact64, sms64):
+        assert np.count_nonzero(r.footprint > 0) == 3
+        assert r.contact_length == pytest.approx(0.0589, abs=5e-5)  # README: 58.9 mm
+        assert r.settle_time == pytest.approx(0.79, abs=5e-3)  # README: 0.79 s
+    # The rim-height histories (exact on its own record grid, interpolated): measured
+    # max 0.240 mm apart; the README's bound 0.39 mm (1.6x).
+    end = min(exact64.time[-1], sms64.time[-1])
+    on = sms64.time <= end
+    z_exact = np.interp(sms64.time[on], exact64.time, exact64.rim_height)
+    assert np.abs(sms64.rim_height[on] - z_exact).max() < 0.39e-3
+    # README: penetration < 0.5 mm (exact, measured 0.4875 mm), < 0.4 mm (sms, 0.3145 mm).
+    assert exact64.penetration.max() < 0.5e-3
+    assert sms64.penetration.max() < 0.4e-3
+    # README: at rest the ground carries 2169.9 N against 2168.7 N of rim weight, axle load
+    # and belt weight (measured 2169.917 N exact, 2170.011 N sms).
+    weight = exact64.static_load + _belt_mass(params, 64) * 9.81
+    assert weight == pytest.approx(2168.7, abs=0.05)
+    assert exact64.footprint.sum() == pytest.approx(2169.9, abs=0.05)
+    assert sms64.footprint.sum() == pytest.approx(exact64.footprint.sum(), abs=0.3)  # 0.094 N
+
+
+def test_default_drop_static_deflection_is_on_the_load_deflection_curve(exact64, sms64, params):
+    # README: the static deflection matches the quasi-static load-deflection curve "to
+    # 5 um" at m = 64. Measured: exact +4.57 um, sms +4.77 um (curve 5.70534 mm at 2098.1 N).
+    curve = statics.load_deflection(params, [2000.0, 2250.0], statics.StaticOptions())
+    expected = curve.deflection_at(exact64.static_load)
+    for r in (exact64, sms64):
+        assert r.static_deflection == pytest.approx(expected, abs=5e-6)
+
+
+def test_sms_default_drop_keeps_the_energy_balance(exact64, sms64):
+    """The default drop (m = 64, sms): energy never rises after impact by more than the
+    exact model does, with the rows' inertia counted (formulations.sms_inertia).
+
+    Measured: 2.076e-3 J (exact: 2.128e-3 J), the README's 2.1e-3 J. The rows' kinetic
+    energy peaks at 0.076 J at impact (of 46 J): leaving it out shows as a rise of that
+    size; at m = 32 the deeper tread penetration returns 0.18 J at impact.
+    """
+    sms, exact = _rise_after_impact(sms64), _rise_after_impact(exact64)
+    # The README's 2.1e-3 J to its two digits, for both.
+    assert 2.05e-3 <= sms < 2.15e-3
+    assert 2.05e-3 <= exact < 2.15e-3
+    # sms against exact: measured -2.5 %; tolerance 7.5 %, 3x.
+    assert sms == pytest.approx(exact, rel=0.075)

@@ -11,9 +11,14 @@ from tyremjc.sim import statics
 from tyremjc.theory import elements
 from tyremjc.theory import ring as reference
 
-# Plain beam belt vs. the ring without pretension, m = 128: the 0.1 % claim. The
-# measured error is -1.04e-4 (the discrete belt is stiffer); see docs/drop.md.
-_BEAM_RTOL_M128 = 1e-3
+# Plain beam belt vs. the ring without pretension, m = 128: the README's -1.0e-4 (bold in
+# its point-load table; docs/drop.md). Measured -1.0371425e-4 (the discrete belt is
+# stiffer), the same at every node (shape error 1.0371425e-4). Against the ring: tolerance
+# 3.1e-4, 3x. Pinned: tolerance 1.6e-11, 3x the measured difference between MuJoCo's
+# solve and the finite-element twin's (5.5e-12 of the displacement).
+_BEAM_RTOL_M128 = 3.1e-4
+_BEAM_ERROR_M128 = -1.0371424992e-4
+_BEAM_PIN_ATOL = 1.6e-11
 # MuJoCo's stiffness (mjd_inverseFD on the linear tendons) vs. the finite-element twin.
 _TWIN_RTOL = 1e-8
 # Damped settling vs. the linear solve, relative to the displacement under the load.
@@ -30,6 +35,9 @@ def test_beam_point_load_matches_ring_green_function(params):
     assert r.reference_pressure == 0.0
     assert abs(r.relative_error) < _BEAM_RTOL_M128
     assert r.shape_error < _BEAM_RTOL_M128
+    assert r.relative_error == pytest.approx(_BEAM_ERROR_M128, rel=0, abs=_BEAM_PIN_ATOL)
+    assert r.shape_error == pytest.approx(-_BEAM_ERROR_M128, rel=0, abs=_BEAM_PIN_ATOL)
+    assert f"{r.relative_error:.1e}" == "-1.0e-04"  # the README's figure
     # Independent of the check's own bookkeeping: the ring's Green's function directly.
     expected = 1000.0 * reference.static_radial_compliance(params.replace(pressure=0), 0.0)
     assert r.u_linear[0] == pytest.approx(float(expected), rel=_BEAM_RTOL_M128)
@@ -40,6 +48,8 @@ def test_beam_point_load_converges(params):
     errors = [abs(statics.point_load_check(params, "beam", m).relative_error) for m in (32, 64)]
     errors.append(abs(statics.point_load_check(params, "beam", 128).relative_error))
     errors.append(abs(statics.point_load_check(params, "beam", 256).relative_error))
+    # The README's point-load table, plain beam column, to its digits.
+    assert [f"{e:.1e}" for e in errors] == ["1.8e-02", "1.0e-03", "1.0e-04", "1.8e-05"]
     rates = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
     # Measured rates 4.1, 3.3, 2.6: an m^-4 term (straight elements on a thin curved belt)
     # dominates at small m and gives way to an m^-2 term (lumped springs, chord geometry).
@@ -50,15 +60,21 @@ def test_beam_point_load_converges(params):
 def test_beamstring_differs_from_pretensioned_ring_by_a_few_percent(params):
     r = statics.point_load_check(params, "beamstring", 128)
     assert r.reference_pressure == params.pressure
-    # Measured -3.59 % at m = 128, tending to -3.97 %: the string carries the pretension
-    # differently from eq. 3 (module docstring of tyremjc.statics).
-    assert -0.05 < r.relative_error < -0.02
+    # Measured -3.5915410e-2 at m = 128 (README: -3.6e-2), tending to -3.97 %: the string
+    # carries the pretension differently from eq. 3 (module docstring of tyremjc.statics).
+    # Pinned: tolerance 6e-12, 3x the measured MuJoCo-vs-twin difference (1.8e-12).
+    assert r.relative_error == pytest.approx(-3.5915410481e-2, rel=0, abs=6e-12)
+    assert f"{r.relative_error:.1e}" == "-3.6e-02"
+    # The rest of the README's beam+string column (m = 32, 64; 256 below).
+    coarse = [statics.point_load_check(params, "beamstring", m).relative_error for m in (32, 64)]
+    assert [f"{e:.1e}" for e in coarse] == ["-2.2e-02", "-2.7e-02"]
 
 
 def test_beamstring_converges_to_the_string_ring(params):
     errs = []
     for m in (128, 256):
         r = statics.point_load_check(params, "beamstring", m)
+        assert f"{r.relative_error:.1e}" == {128: "-3.6e-02", 256: "-3.9e-02"}[m]  # README
         g = 1000.0 * statics.string_ring_compliance(params, r.theta)
         errs.append(abs(r.u_linear[0] / g[0] - 1.0))
     # Second order: measured 4.18e-3 then 1.10e-3 (rate 1.92).

@@ -91,10 +91,19 @@ def test_non_finite_state_is_detected():
 
 
 def test_progress_bar(capsys):
+    # The bar is tqdm's, on stderr: its label, the step count and the unit, then cleared
+    # (leave=False). Without progress nothing is written.
     model = _model()
-    data = mujoco.MjData(model)
-    run = stepping.run(model, data, 500 * model.opt.timestep, progress="steps")
+    run = stepping.run(model, mujoco.MjData(model), 500 * model.opt.timestep, progress="steps")
     assert run.steps == 500
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert "steps:   0%|" in err and "| 0/500 [" in err and "step/s]" in err
+    # A bare True takes the simulation's name as its label.
+    stepping.run(model, mujoco.MjData(model), 500 * model.opt.timestep, progress=True, what="probe")
+    assert "probe:   0%|" in capsys.readouterr().err
+    stepping.run(model, mujoco.MjData(model), 500 * model.opt.timestep)
+    assert capsys.readouterr() == ("", "")
 
 
 @pytest.mark.parametrize(
