@@ -1,14 +1,15 @@
 """Batched drop simulations: parameter sweeps through ``mujoco.rollout`` across cores.
 
-A sweep is a list of :class:`DropCase` (tyre parameters and drop height), each simulated as
-the drop test of :mod:`tyremjc.sim.drop` (:class:`~tyremjc.sim.drop.DropOptions`: rim mass and
-inertia, constant axle load, tread contact law, damping) with a chosen formulation and
-integrator. Every case gets its own compiled model (the pressure and the stiffness live in
-tendon and joint springs), all of one size, so that ``mujoco.rollout`` steps them in a
-thread pool in C without the GIL; the drop height is only the initial state, and the axle
-load enters as ``xfrc_applied`` through rollout's control input. All models share one
-timestep: the smallest automatic timestep of the cases (or ``DropOptions.timestep``), so
-that their samples line up.
+A sweep is a list of :class:`DropCase` (tyre parameters, drop height and, optionally, its
+own axle load), each simulated as the drop test of :mod:`tyremjc.sim.drop`
+(:class:`~tyremjc.sim.drop.DropOptions`: rim mass and inertia, constant axle load, tread
+contact law, damping) with a chosen formulation and integrator. Every case gets its own
+compiled model (the pressure and the stiffness live in tendon and joint springs), all of
+one size, so that ``mujoco.rollout`` steps them in a thread pool in C without the GIL; the
+drop height is only the initial state, and the axle load enters as ``xfrc_applied``
+through rollout's control input (one row per case where the loads differ). All models
+share one timestep: the smallest automatic timestep of the cases (or
+``DropOptions.timestep``), so that their samples line up.
 
 The drop runs for ``duration`` seconds (no rest detection). The models are those of
 :func:`tyremjc.sim.rig.contact_spec`, with MuJoCo's automatic reset on instability disabled,
@@ -19,11 +20,22 @@ non-finite states, and raises :class:`~tyremjc.errors.SimulationDivergedError` n
 chunk boundaries, so results equal a serial ``mj_step`` loop to solver tolerance, not
 bitwise (one chunk, the default for short sweeps, is bitwise equal).
 
+Executors. By default the rollout threads of this process run every case. Given an
+executor (:mod:`tyremjc.executors`: local processes, a Dask cluster), :func:`run` fixes
+the common timestep and the chunk length here, splits the cases into batches and ships
+each batch as its cases, the drop options and the sweep options (picklable frozen
+dataclasses, never a compiled model) to a worker, which compiles its models and rolls them
+out on its calling thread. Every case's trajectory depends only on its own model, state
+and chunking, so the result is bitwise that of the in-process run.
+
 Example::
 
     cases = sweep.grid(pressure=(180e3, 220e3, 260e3), drop_height=(0.01, 0.02))
-    result = sweep.run(cases, DropOptions(m=64), SweepOptions(nthread=2), formulation="fast")
+    drop = DropOptions(tyre=DROP_TYRE.replace(m=64))
+    result = sweep.run(cases, drop, SweepOptions(nthread=2), formulation="fast")
     result.peak_deflection  # (6,) [m]
+    with executors.ProcessExecutor(2) as pool:  # or executors.DaskExecutor("tcp://...")
+        same = sweep.run(cases, drop, executor=pool, formulation="fast")  # == result
 """
 
 from __future__ import annotations
@@ -40,6 +52,7 @@ import numpy as np
 from mujoco import rollout
 
 from tyremjc import _naming as names
+from tyremjc import executors
 from tyremjc.build.config import Integrator
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.errors import SimulationDivergedError
@@ -54,6 +67,7 @@ __all__ = [
     "SweepOptions",
     "SweepResult",
     "build_models",
+    "common_timestep",
     "grid",
     "initial_states",
     "model_config",
@@ -77,10 +91,13 @@ class DropCase:
         params: Tyre parameters.
         drop_height: Clearance of the lowest tread point above the floor at release [m],
             >= 0 (``DropOptions.height``).
+        axle_load: Constant downward axle load of this case [N], >= 0; None takes the
+            sweep's ``DropOptions.axle_load``.
     """
 
     params: TyreParams = dataclasses.field(default_factory=TyreParams)
     drop_height: float = 0.02
+    axle_load: float | None = None
 
     def __post_init__(self) -> None:
         """Validates the case."""
@@ -88,6 +105,16 @@ class DropCase:
             raise TypeError(f"params must be a TyreParams, got {type(self.params).__name__}.")
         if not (math.isfinite(self.drop_height) and self.drop_height >= 0):
             raise ValueError(f"drop_height must be in [0, inf) m, got {self.drop_height!r}.")
+        if self.axle_load is not None and not (
+            isinstance(self.axle_load, int | float)
+            and math.isfinite(self.axle_load)
+            and self.axle_load >= 0
+        ):
+            raise ValueError(f"axle_load must be in [0, inf) N or None, got {self.axle_load!r}.")
+
+    def load(self, drop: DropOptions) -> float:
+        """The axle load of this case in the drop ``drop`` [N]."""
+        return drop.axle_load if self.axle_load is None else float(self.axle_load)
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -136,8 +163,12 @@ class SweepResult:
             shape (n_cases,) [m].
         timestep: Common timestep [s].
         steps: Steps per case [-].
-        wall_time: Wall-clock time of the rollouts [s].
-        nthread: Rollout threads used [-].
+        wall_time: Wall-clock time of the rollouts [s]; with an executor, of the whole
+            distributed run (shipping, compiling and rolling out).
+        nthread: Rollout threads used [-] (0 per worker with an executor).
+        axle_load: Axle load of each case, shape (n_cases,) [N] (None: unrecorded).
+        executor: Where it ran: ``rollout`` (this process's threads) or the executor's
+            name (``serial``, ``processes(2)``, ``dask(tcp://...)``).
     """
 
     cases: tuple[DropCase, ...]
@@ -149,6 +180,8 @@ class SweepResult:
     steps: int
     wall_time: float
     nthread: int
+    axle_load: np.ndarray | None = None
+    executor: str = "rollout"
 
     @property
     def steps_per_second(self) -> float:
@@ -171,12 +204,15 @@ class SweepResult:
         return self.contact_height - self.rim_height[:, -1]
 
     def to_records(self) -> list[dict[str, float]]:
-        """One JSON-ready dict per case: parameters, drop height and deflections [SI]."""
+        """One JSON-ready dict per case: parameters, drop height, load and deflections [SI]."""
         out = []
-        for case, peak, final in zip(
-            self.cases, self.peak_deflection, self.final_deflection, strict=True
+        loads = [None] * len(self.cases) if self.axle_load is None else self.axle_load
+        for case, load, peak, final in zip(
+            self.cases, loads, self.peak_deflection, self.final_deflection, strict=True
         ):
             rec = {"drop_height": case.drop_height, **case.params.to_dict()}
+            if load is not None:
+                rec["axle_load"] = float(load)
             rec |= {"peak_deflection": float(peak), "final_deflection": float(final)}
             out.append(rec)
         return out
@@ -233,6 +269,9 @@ def grid(
     elastic_modulus: Sequence[float] | None = None,
     drop_height: Sequence[float] = (0.02,),
     base: TyreParams | None = None,
+    radial_stiffness: Sequence[float] | None = None,
+    tangential_stiffness: Sequence[float] | None = None,
+    axle_load: Sequence[float] | None = None,
 ) -> tuple[DropCase, ...]:
     """The full-factorial grid of cases (pressure fastest-varying last).
 
@@ -241,22 +280,46 @@ def grid(
         elastic_modulus: Belt moduli E [Pa] (membrane and bending stiffness); None keeps it.
         drop_height: Tread clearances at release [m].
         base: Parameters the grid varies (Table 1 if None).
+        radial_stiffness: Sidewall k_r [N/m^2]; None keeps the base value.
+        tangential_stiffness: Sidewall k_theta [N/m^2]; None keeps the base value.
+        axle_load: Axle loads [N]; None leaves each case's load to ``DropOptions``.
 
     Returns:
-        The cases, ordered drop height, modulus, pressure.
+        The cases, ordered axle load, drop height, modulus, k_theta, k_r, pressure.
     """
     base = base or TyreParams()
-    pressures = [base.pressure] if pressure is None else list(pressure)
-    moduli = [base.elastic_modulus] if elastic_modulus is None else list(elastic_modulus)
-    heights = list(drop_height)
-    for name, values in (("pressure", pressures), ("elastic_modulus", moduli)):
-        if not values:
+    axes = {}
+    for name, values in (
+        ("pressure", pressure),
+        ("elastic_modulus", elastic_modulus),
+        ("radial_stiffness", radial_stiffness),
+        ("tangential_stiffness", tangential_stiffness),
+    ):
+        axes[name] = [getattr(base, name)] if values is None else list(values)
+        if not axes[name]:
             raise ValueError(f"{name} must hold at least one value.")
+    heights = list(drop_height)
     if not heights:
         raise ValueError("drop_height must hold at least one value.")
+    loads = [None] if axle_load is None else list(axle_load)
+    if not loads:
+        raise ValueError("axle_load must hold at least one value.")
     return tuple(
-        DropCase(params=base.replace(pressure=p, elastic_modulus=e), drop_height=h)
-        for h, e, p in itertools.product(heights, moduli, pressures)
+        DropCase(
+            params=base.replace(
+                pressure=p, elastic_modulus=e, radial_stiffness=kr, tangential_stiffness=kt
+            ),
+            drop_height=h,
+            axle_load=f,
+        )
+        for f, h, e, kt, kr, p in itertools.product(
+            loads,
+            heights,
+            axes["elastic_modulus"],
+            axes["tangential_stiffness"],
+            axes["radial_stiffness"],
+            axes["pressure"],
+        )
     )
 
 
@@ -268,6 +331,28 @@ def _check_cases(cases: Sequence[DropCase]) -> tuple[DropCase, ...]:
         if not isinstance(c, DropCase):
             raise TypeError(f"cases must be DropCase objects, got {type(c).__name__}.")
     return cases
+
+
+def common_timestep(
+    cases: Sequence[DropCase],
+    drop: DropOptions | None = None,
+    *,
+    formulation: str | None = None,
+    integrator: Integrator | str = Integrator.IMPLICITFAST,
+) -> float:
+    """The sweep's timestep: ``drop.tyre.timestep``, or the smallest automatic one [s].
+
+    Builds each distinct parameter set's spec (no compilation) when it is automatic.
+    """
+    cases = _check_cases(cases)
+    drop = drop or DropOptions()
+    if drop.tyre.timestep is not None:
+        return drop.tyre.timestep
+    kw = {"formulation": formulation, "integrator": integrator}
+    distinct = list(dict.fromkeys(c.params for c in cases))
+    return min(
+        float(contact_spec(p, model_config(p, drop, **kw)).option.timestep) for p in distinct
+    )
 
 
 def build_models(
@@ -292,12 +377,7 @@ def build_models(
     drop = drop or DropOptions()
     kw = {"formulation": formulation, "integrator": integrator}
     distinct = list(dict.fromkeys(c.params for c in cases))
-    if drop.tyre.timestep is None:
-        h = min(
-            float(contact_spec(p, model_config(p, drop, **kw)).option.timestep) for p in distinct
-        )
-    else:
-        h = drop.tyre.timestep
+    h = common_timestep(cases, drop, **kw)
     compiled = {}
     for p in distinct:
         config = model_config(p, drop, **kw).replace(timestep=h)
@@ -331,11 +411,18 @@ def initial_states(
     return np.array(out)
 
 
-def _axle_load_control(model: mujoco.MjModel, load: float) -> np.ndarray:
-    """xfrc_applied with the constant downward axle load on the rim, (1, 1, 6 nbody)."""
-    xfrc = np.zeros((model.nbody, 6))
-    xfrc[model.body(names.RIM).id, 2] = -load
-    return xfrc.reshape(1, 1, -1)
+def _axle_load_control(model: mujoco.MjModel, loads: Sequence[float]) -> np.ndarray:
+    """xfrc_applied with each case's constant downward axle load on the rim.
+
+    Returns:
+        Shape (1, 1, 6 nbody) if all loads are equal (broadcast), else (n_cases, 1, 6 nbody).
+    """
+    loads = np.asarray(loads, dtype=float)
+    if np.all(loads == loads[0]):
+        loads = loads[:1]
+    xfrc = np.zeros((loads.size, model.nbody, 6))
+    xfrc[:, model.body(names.RIM).id, 2] = -loads
+    return xfrc.reshape(loads.size, 1, -1)
 
 
 def _chunk(options: SweepOptions, n_cases: int, nstate: int, nstep: int) -> int:
@@ -382,20 +469,26 @@ def run(
     *,
     formulation: str | None = None,
     integrator: Integrator | str = Integrator.IMPLICITFAST,
+    executor: executors.Executor | None = None,
+    batch_size: int = 1,
 ) -> SweepResult:
     """Simulates every case of a sweep with ``mujoco.rollout``.
 
     Args:
         cases: The sweep (e.g. from :func:`grid`).
         drop: Drop options (the default drop test if None); ``height`` and ``duration``
-            are replaced by the cases' drop heights and ``options.duration``.
+            are replaced by the cases' drop heights and ``options.duration``, the axle load
+            by a case's own where it has one.
         options: Duration, sampling, threads, chunking.
         formulation: Formulation string (:mod:`tyremjc.build.formulation`); None keeps
             ``drop.tyre.formulation``.
         integrator: MuJoCo integrator.
+        executor: Where the cases run (:mod:`tyremjc.executors`); None: this process's
+            rollout threads (``options.nthread``).
+        batch_size: Cases per task with an executor [-], >= 1.
 
     Returns:
-        The recorded drops.
+        The recorded drops (bitwise the same with any executor).
 
     Raises:
         SimulationDivergedError: If a case diverges.
@@ -403,12 +496,16 @@ def run(
     cases = _check_cases(cases)
     drop = drop or DropOptions()
     options = options or SweepOptions()
+    if executor is not None:
+        return _run_with(
+            executor, cases, drop, options, formulation, integrator, batch_size=batch_size
+        )
     models, h = build_models(cases, drop, formulation=formulation, integrator=integrator)
     model0 = models[0]
     nstep = int(math.ceil(options.duration / h - 1e-9))
     every = max(1, int(round(options.sample_interval / h)))
     state = initial_states(models, cases, drop)
-    control = _axle_load_control(model0, drop.axle_load)
+    control = _axle_load_control(model0, [c.load(drop) for c in cases])
     nstate = state.shape[1]
     free = model0.joint(names.RIM_FREE_JOINT).id
     qz = 1 + model0.jnt_qposadr[free] + 2
@@ -448,6 +545,75 @@ def run(
         steps=nstep,
         wall_time=wall,
         nthread=options.nthread,
+        axle_load=np.array([c.load(drop) for c in cases]),
+    )
+
+
+@dataclasses.dataclass(frozen=True)
+class _Batch:
+    """What one worker receives: cases and options, no model (picklable)."""
+
+    first: int
+    cases: tuple[DropCase, ...]
+    drop: DropOptions
+    options: SweepOptions
+    formulation: str | None
+    integrator: Integrator | str
+
+
+def _run_batch(batch: _Batch) -> SweepResult:
+    """Runs one batch on the calling thread (on a worker); errors name the global case."""
+    try:
+        return run(
+            batch.cases,
+            batch.drop,
+            batch.options,
+            formulation=batch.formulation,
+            integrator=batch.integrator,
+        )
+    except SimulationDivergedError as e:
+        raise SimulationDivergedError(f"{e} (in the batch from sweep case {batch.first})") from None
+
+
+def _run_with(
+    executor: executors.Executor,
+    cases: tuple[DropCase, ...],
+    drop: DropOptions,
+    options: SweepOptions,
+    formulation: str | None,
+    integrator: Integrator | str,
+    *,
+    batch_size: int,
+) -> SweepResult:
+    """The sweep as batches on an executor: timestep and chunking fixed here, as in run."""
+    if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+        raise ValueError(f"batch_size must be an integer >= 1, got {batch_size!r}.")
+    start = time.perf_counter()
+    kw = {"formulation": formulation, "integrator": integrator}
+    h = common_timestep(cases, drop, **kw)
+    fixed = drop.with_tyre(timestep=h)
+    nstep = int(math.ceil(options.duration / h - 1e-9))
+    probe = contact_spec(cases[0].params, model_config(cases[0].params, fixed, **kw)).compile()
+    nstate = mujoco.mj_stateSize(probe, _FULL)
+    chunk = _chunk(options, len(cases), nstate, nstep)
+    worker_options = dataclasses.replace(options, nthread=0, chunk_steps=chunk)
+    batches = [
+        _Batch(i, cases[i : i + batch_size], fixed, worker_options, formulation, integrator)
+        for i in range(0, len(cases), batch_size)
+    ]
+    parts = executor.map(_run_batch, batches)
+    return SweepResult(
+        cases=cases,
+        time=parts[0].time,
+        rim_height=np.concatenate([p.rim_height for p in parts]),
+        rim_velocity=np.concatenate([p.rim_velocity for p in parts]),
+        contact_height=np.concatenate([p.contact_height for p in parts]),
+        timestep=h,
+        steps=nstep,
+        wall_time=time.perf_counter() - start,
+        nthread=0,
+        axle_load=np.array([c.load(drop) for c in cases]),
+        executor=executor.name,
     )
 
 

@@ -1,0 +1,286 @@
+"""``tyremjc sweep``: a scenario over a grid of pressures, stiffnesses and loads.
+
+Ranges are ``START:STOP:STEP`` (STOP included when on the grid), ``A,B,C`` or a single
+value, in the units of the flag (``--pressure-kpa 165:275:55 --load-n 1000,3000``). The
+full-factorial grid runs through an executor: this process's rollout threads
+(``--threads``, default), ``--workers N`` local processes, or a Dask cluster
+(``--scheduler tcp://HOST:PORT`` or ``TYREMJC_SCHEDULER``); the results are the same
+bitwise. ``--out FILE`` writes the table (``.csv`` or ``.json``), ``--plot FILE`` a figure.
+
+Scenarios are entries of :data:`SCENARIOS`: a name, the grid axes it accepts and a
+function from the parsed command line and the executor to table rows. ``drop``
+(:mod:`tyremjc.sim.sweep`: the drop test of :mod:`tyremjc.sim.drop`, peak and final axle
+sinkage) is the only one so far; rolling and cleat scenarios register the same way.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import tempfile
+from collections.abc import Callable
+from collections.abc import Sequence
+
+import numpy as np
+
+from tyremjc import executors
+from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_params_argument
+from tyremjc.commands import params_from_args
+from tyremjc.commands import print_json
+from tyremjc.params import TyreParams
+
+
+@dataclasses.dataclass(frozen=True)
+class Axis:
+    """A swept input: its flag, its table column (SI) and the flag's unit factor to SI."""
+
+    flag: str
+    column: str
+    to_si: float
+    label: str
+
+
+AXES = {
+    "pressure": Axis("--pressure-kpa", "pressure", 1e3, "pressure [kPa]"),
+    "elastic_modulus": Axis("--elastic-modulus-gpa", "elastic_modulus", 1e9, "E [GPa]"),
+    "radial_stiffness": Axis("--radial-stiffness", "radial_stiffness", 1.0, "k_r [N/m^2]"),
+    "tangential_stiffness": Axis(
+        "--tangential-stiffness", "tangential_stiffness", 1.0, "k_theta [N/m^2]"
+    ),
+    "axle_load": Axis("--load-n", "axle_load", 1.0, "axle load [N]"),
+    "drop_height": Axis("--drop-height-mm", "drop_height", 1e-3, "drop height [mm]"),
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class Table:
+    """A scenario's output: rows (SI), the result columns with their labels and units."""
+
+    rows: list[dict[str, float]]
+    results: dict[str, str]
+    meta: dict[str, object]
+
+
+@dataclasses.dataclass(frozen=True)
+class Scenario:
+    """A sweepable scenario: its axes and the function that runs a grid of it."""
+
+    name: str
+    help: str
+    axes: tuple[str, ...]
+    run: Callable[[argparse.Namespace, TyreParams, dict, executors.Executor | None], Table]
+
+
+def parse_range(flag: str, text: str) -> list[float]:
+    """``START:STOP:STEP`` (inclusive), ``A,B,...`` or ``X`` -> values; errors name the flag."""
+    parts = text.split(":") if ":" in text else [v for v in text.split(",") if v.strip()]
+    try:
+        numbers = [float(v) for v in parts]
+    except ValueError:
+        numbers = []
+    if not numbers or (":" in text and len(numbers) != 3):
+        raise ValueError(f"{flag} must be START:STOP:STEP, A,B,C or a number, got {text!r}.")
+    if not all(math.isfinite(v) for v in numbers):
+        raise ValueError(f"{flag} must hold finite numbers, got {text!r}.")
+    if ":" not in text:
+        return numbers
+    start, stop, step = numbers
+    if not (step > 0 and stop >= start):
+        raise ValueError(f"{flag} needs STEP > 0 and STOP >= START, got {text!r}.")
+    count = int(math.floor((stop - start) / step + 1e-9)) + 1
+    if count > 100_000:
+        raise ValueError(f"{flag} {text!r} has {count} values; at most 100000.")
+    return [start + i * step for i in range(count)]
+
+
+def _run_drop(
+    args: argparse.Namespace,
+    base: TyreParams,
+    grid: dict[str, list[float] | None],
+    executor: executors.Executor | None,
+) -> Table:
+    from tyremjc.sim import sweep  # MuJoCo loads only here
+    from tyremjc.sim.drop import DROP_TYRE
+    from tyremjc.sim.drop import DropOptions
+
+    tyre = DROP_TYRE.replace(belt=args.belt, m=args.m, formulation=args.formulation)
+    drop = DropOptions(tyre=tyre)
+    cases = sweep.grid(
+        base=base,
+        pressure=grid["pressure"],
+        elastic_modulus=grid["elastic_modulus"],
+        radial_stiffness=grid["radial_stiffness"],
+        tangential_stiffness=grid["tangential_stiffness"],
+        axle_load=grid["axle_load"],
+        drop_height=grid["drop_height"] or (drop.height,),
+    )
+    options = sweep.SweepOptions(duration=args.duration, nthread=args.threads)
+    result = sweep.run(cases, drop, options, executor=executor)
+    return Table(
+        rows=result.to_records(),
+        results={"peak_deflection": "peak sinkage [mm]", "final_deflection": "final sinkage [mm]"},
+        meta={
+            "executor": result.executor,
+            "wall_time_s": result.wall_time,
+            "timestep_s": result.timestep,
+            "steps": result.steps,
+            "duration_s": args.duration,
+            "belt": tyre.belt.value,
+            "m": tyre.m,
+            "formulation": str(tyre.formulation),
+        },
+    )
+
+
+#: The scenarios, by name. Register a new one with its axes and run function.
+SCENARIOS = {
+    "drop": Scenario(
+        name="drop",
+        help="drop onto the floor from a height under an axle load (tyremjc.sim.sweep)",
+        axes=tuple(AXES),
+        run=_run_drop,
+    ),
+}
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Registers the subcommand."""
+    p = sub.add_parser(
+        "sweep",
+        help="run a scenario over a grid of pressures, stiffnesses and loads (CSV/JSON, plot)",
+        description="Run a scenario (default: the drop test) for every combination of the "
+        "given ranges (START:STOP:STEP, A,B,C or one value), locally or on a Dask cluster, "
+        "and write the table and a plot.",
+    )
+    p.add_argument(
+        "--scenario",
+        choices=tuple(SCENARIOS),
+        default="drop",
+        help="what to simulate: " + "; ".join(f"{k}: {s.help}" for k, s in SCENARIOS.items()),
+    )
+    for axis in AXES.values():
+        p.add_argument(axis.flag, metavar="RANGE", default=None, help=f"{axis.label} values")
+    add_belt_arguments(p)
+    add_params_argument(p)
+    p.add_argument("--duration", type=float, default=0.5, help="simulated time per case [s]")
+    p.add_argument(
+        "--formulation", default="sms", help="belt formulation (default sms, the drop's)"
+    )
+    p.add_argument(
+        "--threads",
+        type=int,
+        default=executors.available_cpus(),
+        help="rollout threads in this process (default: the CPUs)",
+    )
+    p.add_argument("--workers", type=int, default=None, help="run in N local processes")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=None,
+        help=f"run on a Dask cluster (tcp://HOST:PORT; default ${executors.SCHEDULER_ENV})",
+    )
+    p.add_argument("--out", metavar="FILE", default=None, help="write the table (.csv or .json)")
+    p.add_argument("--plot", metavar="FILE", default=None, help="write a plot (.png, .svg, .pdf)")
+    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.set_defaults(run=run)
+
+
+def _write_atomically(path: pathlib.Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    with os.fdopen(fd, "w", encoding="utf-8", newline="") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def write_table(table: Table, path: str | os.PathLike[str]) -> None:
+    """Writes the rows as CSV (one row per case) or JSON (rows and run metadata)."""
+    path = pathlib.Path(path)
+    if path.suffix.lower() == ".json":
+        _write_atomically(path, json.dumps({**table.meta, "cases": table.rows}, indent=2) + "\n")
+        return
+    import io
+
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(table.rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(table.rows)
+    _write_atomically(path, buf.getvalue())
+
+
+def _plot(table: Table, varied: Sequence[str], path: str, scenario: str) -> None:
+    from tyremjc.viz import plotting
+    from tyremjc.viz import study_plots
+
+    x = varied[0] if varied else "pressure"
+    scale = {a.column: 1.0 / a.to_si for a in AXES.values()}
+    scale |= {k: 1e3 for k in table.results}  # m -> mm
+    fig = study_plots.plot_sweep(
+        table.rows,
+        x=AXES[x].column,
+        ys=table.results,
+        groups=[AXES[a].column for a in varied[1:]],
+        labels={a.column: a.label for a in AXES.values()},
+        scale=scale,
+        title=f"{scenario} sweep: {len(table.rows)} cases ({table.meta.get('executor')})",
+    )
+    plotting.save_figure(fig, path)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Runs the subcommand."""
+    scenario = SCENARIOS[args.scenario]
+    grid: dict[str, list[float] | None] = {}
+    for name, axis in AXES.items():
+        text = getattr(args, axis.flag.lstrip("-").replace("-", "_"))
+        if text is not None and name not in scenario.axes:
+            raise ValueError(f"{axis.flag} does not apply to the {scenario.name} scenario.")
+        grid[name] = (
+            None if text is None else [v * axis.to_si for v in parse_range(axis.flag, text)]
+        )
+    if not (math.isfinite(args.duration) and args.duration > 0):
+        raise ValueError(f"--duration must be in (0, inf) s, got {args.duration!r}.")
+    if args.threads < 0:
+        raise ValueError(f"--threads must be >= 0, got {args.threads!r}.")
+    if args.out is not None and not args.out.lower().endswith((".csv", ".json")):
+        raise ValueError(f"--out must end in .csv or .json, got {args.out!r}.")
+    if args.plot is not None and not args.plot.lower().endswith((".png", ".svg", ".pdf")):
+        raise ValueError(f"--plot must end in .png, .svg or .pdf, got {args.plot!r}.")
+    base = params_from_args(args)
+    n_cases = int(np.prod([len(v) for v in grid.values() if v is not None]))
+    if n_cases > 100_000:
+        raise ValueError(f"the grid has {n_cases} cases; at most 100000.")
+    varied = [k for k, v in grid.items() if v is not None and len(v) > 1]
+    executor = None
+    if args.scheduler or os.environ.get(executors.SCHEDULER_ENV) or args.workers is not None:
+        executor = executors.executor_from(args.scheduler, args.workers)
+    try:
+        table = scenario.run(args, base, grid, executor)
+    finally:
+        if executor is not None:
+            executor.close()
+    if args.out is not None:
+        write_table(table, args.out)
+    if args.plot is not None:
+        _plot(table, varied, args.plot, scenario.name)
+    if args.json:
+        print_json({"scenario": scenario.name, **table.meta, "cases": table.rows})
+        return 0
+    meta = table.meta
+    print(
+        f"{scenario.name} sweep: {len(table.rows)} cases, {meta['steps']} steps of "
+        f"{meta['timestep_s']:.3g} s each, {meta['wall_time_s']:.2f} s wall on {meta['executor']}"
+    )
+    cols = [AXES[k].column for k in varied] + list(table.results)
+    print(" ".join(f"{c[:18]:>18}" for c in cols))
+    for row in table.rows:
+        print(" ".join(f"{row[c]:>18.6g}" for c in cols))
+    for path in (args.out, args.plot):
+        if path is not None:
+            print(f"wrote {path}")
+    return 0
