@@ -5,9 +5,11 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 
 import pytest
 
+from tyremjc.params import BANDS
 from tyremjc.params import TyreParams
 from tyremjc.params import from_paper_units
 from tyremjc.params import load_params
@@ -72,7 +74,7 @@ def test_params_are_frozen_and_replace_validates(params):
     with pytest.raises(dataclasses.FrozenInstanceError):
         params.radius = 0.4  # type: ignore[misc]
     assert params.replace(radius=0.4).radius == 0.4
-    with pytest.raises(ValueError, match=r"radius must be in \(0, inf\)"):
+    with pytest.raises(ValueError, match=r"radius must be in \[1e-06, 1e\+06\] m"):
         params.replace(radius=-0.4)
 
 
@@ -86,11 +88,18 @@ def test_zero_allowed_where_physical(key):
     assert getattr(TyreParams(**{key: 0.0}), key) == 0.0
 
 
+def _band(key: str) -> str:
+    """The valid range as the messages state it (a regex): [low, high] unit, low 0 or not."""
+    low, high, unit = BANDS[key]
+    return re.escape(f"[{low:.0e}, {high:.0e}] {unit}" if low else f"[0, {high:.0e}] {unit}")
+
+
 def _invalid_cases():
     """(key, value, exception, what the message must say) for every field."""
     cases = []
     for key in _FIELDS:
-        valid = r"\[0, inf\)" if key in _MAY_BE_ZERO else r"\(0, inf\)"
+        valid = _band(key)
+        low, high, _ = BANDS[key]
         cases += [
             (key, "1.0", TypeError, valid),
             (key, True, TypeError, valid),
@@ -100,21 +109,49 @@ def _invalid_cases():
             (key, math.nan, ValueError, valid),
             (key, math.inf, ValueError, valid),
             (key, -math.inf, ValueError, valid),
+            # Outside the band: the values that overflowed downstream (issue 20).
+            (key, high * 10, ValueError, valid),
+            (key, 1e300, ValueError, valid),
+            (key, 10**401, ValueError, valid),
         ]
+        if low > 0:
+            cases += [(key, low / 10, ValueError, valid), (key, 1e-320, ValueError, valid)]
         if key not in _MAY_BE_ZERO:
             cases.append((key, 0.0, ValueError, valid))
     return cases
 
 
-@pytest.mark.parametrize(("key", "value", "error", "valid"), _invalid_cases())
+def test_bands_hold_table1():
+    for key, value in TyreParams().to_dict().items():
+        low, high, _ = BANDS[key]
+        assert low * 1e3 <= value <= high / 1e3, key  # three decades of room at least
+        assert (low == 0) == (key in _MAY_BE_ZERO), key
+    assert set(BANDS) == set(_FIELDS)
+
+
+@pytest.mark.parametrize("key", _FIELDS)
+def test_band_edges_are_accepted(key):
+    low, high, _ = BANDS[key]
+    assert getattr(TyreParams(**{key: low}), key) == low
+    assert getattr(TyreParams(**{key: high}), key) == high
+
+
+def _short_id(value: object) -> str:
+    return value.__name__ if isinstance(value, type) else repr(value)[:24]
+
+
+@pytest.mark.parametrize(("key", "value", "error", "valid"), _invalid_cases(), ids=_short_id)
 def test_invalid_value_names_key_and_range(key, value, error, valid):
     with pytest.raises(error, match=rf"^{key} must .*{valid}"):
         TyreParams(**{key: value})
-    # The same message through the dict and paper-unit entry points.
+    # The same message through the dict and paper-unit entry points (the band is in SI:
+    # a value just outside it may convert to one inside).
     with pytest.raises(error, match=rf"^{key} must .*{valid}"):
         params_from_dict({key: value})
-    with pytest.raises(error, match=rf"^{key} must .*{valid}"):
-        from_paper_units(**{key: value})
+    low, high, _ = BANDS[key]
+    if value not in (high * 10, low / 10):
+        with pytest.raises(error, match=rf"^{key} must .*{valid}"):
+            from_paper_units(**{key: value})
 
 
 @pytest.mark.parametrize("entry", [params_from_dict, lambda d: from_paper_units(**d)])
@@ -161,12 +198,12 @@ def test_save_load_round_trip(tmp_path):
     [
         ("p.json", '{"radius": 0.3, "colour": 1}', ValueError, r"unknown .*'colour'"),
         ("p.toml", "colour = 1\n", ValueError, r"unknown .*'colour'"),
-        ("p.json", '{"radius": "0.3"}', TypeError, r"radius must .*\(0, inf\)"),
-        ("p.json", '{"radius": null}', TypeError, r"radius must .*\(0, inf\)"),
-        ("p.json", '{"pressure": [1]}', TypeError, r"pressure must .*\[0, inf\)"),
-        ("p.toml", "width = true\n", TypeError, r"width must .*\(0, inf\)"),
-        ("p.json", '{"width": 0}', ValueError, r"width must be in \(0, inf\), got 0"),
-        ("p.toml", "pressure = -1.0\n", ValueError, r"pressure must be in \[0, inf\)"),
+        ("p.json", '{"radius": "0.3"}', TypeError, r"radius must .*\[1e-06, 1e\+06\] m"),
+        ("p.json", '{"radius": null}', TypeError, r"radius must .*\[1e-06"),
+        ("p.json", '{"pressure": [1]}', TypeError, r"pressure must .*\[0, 1e\+12\] Pa"),
+        ("p.toml", "width = true\n", TypeError, r"width must .*\[1e-06, 1e\+03\] m"),
+        ("p.json", '{"width": 0}', ValueError, r"width must be in \[1e-06, 1e\+03\] m, got 0"),
+        ("p.toml", "pressure = -1.0\n", ValueError, r"pressure must be in \[0, 1e\+12\] Pa"),
         ("p.toml", "density = nan\n", ValueError, r"density must be finite"),
         ("p.toml", "density = inf\n", ValueError, r"density must be finite"),
         ("p.json", '{"density": NaN}', ValueError, r"density must be finite"),

@@ -9,6 +9,7 @@ The most used names are importable from here; the layers load on first use.
 
 import importlib as _importlib
 import os as _os
+import platform as _platform
 from importlib import metadata as _metadata
 
 # Off-screen rendering through EGL unless the user chose a back-end (osmesa, glfw): this must
@@ -19,6 +20,19 @@ from tyremjc.params import TyreParams as TyreParams
 from tyremjc.params import from_paper_units as from_paper_units
 from tyremjc.params import load_params as load_params
 from tyremjc.theory.ring import ring_modes as ring_modes
+
+# mujoco refuses to import at all under a MUJOCO_GL it does not know, which would break every
+# command, even those that never render. Such a value switches rendering off instead (and
+# is remembered: tyremjc.viz.renderer.check_gl names it in its one-line error).
+_GL_VALID = {"", "enable", "enabled", "on", "true", "1", "glfw"}
+_GL_VALID |= {"disable", "disabled", "off", "false", "0"}
+_GL_VALID |= {"Linux": {"glx", "egl", "osmesa"}, "Windows": {"wgl"}, "Darwin": {"cgl"}}.get(
+    _platform.system(), set()
+)
+INVALID_MUJOCO_GL = None
+if _os.environ["MUJOCO_GL"].lower().strip() not in _GL_VALID:
+    INVALID_MUJOCO_GL = _os.environ["MUJOCO_GL"]
+    _os.environ["MUJOCO_GL"] = "disable"
 
 try:
     __version__ = _metadata.version("tyremjc")

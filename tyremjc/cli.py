@@ -21,12 +21,14 @@ COMMANDS = (
     "ring",
     "modes",
     "frf",
+    "fit",
     "generate",
     "inflate",
     "drop",
     "roll",
     "slip_curve",
     "cleat",
+    "sweep",
     "render_modes",
     "render",
     "demo",
@@ -57,7 +59,8 @@ def _describe(e: BaseException) -> str:
             "matrices are ill-conditioned or indefinite for these parameters; check --params "
             "(each field within its band) and -m."
         )
-    return str(e)
+    # One line: MuJoCo's compiler errors, for one, span several.
+    return "; ".join(line.strip() for line in str(e).splitlines() if line.strip())
 
 
 def main(argv: Sequence[str] | None = None) -> int:

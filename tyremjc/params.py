@@ -16,6 +16,7 @@ import decimal
 import json
 import math
 import os
+import reprlib
 import tomllib
 from collections.abc import Mapping
 from typing import Any
@@ -33,12 +34,81 @@ __all__ = [
 # check) are physical. Every other field must be strictly positive.
 _MAY_BE_ZERO = frozenset({"pressure", "radial_stiffness", "tangential_stiffness"})
 
+#: The generous band of each field, (low, high, unit): a value outside it is refused. Wide
+#: enough for the limit studies (E x 1e6 for the inextensible ring, a free chain at
+#: E = 1 Pa, a membrane 100 times thinner), narrow enough that no product of the models
+#: (D / R^4 n^4, rho b d, mu w^2 and their squares, up to n = 100 000) overflows or
+#: underflows to a silent NaN, inf or 0 Hz: checked at every corner of the box
+#: (tests/test_reliability_params.py). The fields that may be zero (pressure and the two
+#: foundation stiffnesses) only add to or scale other terms: their band starts at 0.
+BANDS: dict[str, tuple[float, float, str]] = {
+    "elastic_modulus": (1e-6, 1e20, "Pa"),
+    "density": (1e-6, 1e8, "kg/m^3"),
+    "pressure": (0.0, 1e12, "Pa"),
+    "radius": (1e-6, 1e6, "m"),
+    "width": (1e-6, 1e3, "m"),
+    "thickness": (1e-9, 1e3, "m"),
+    "radial_stiffness": (0.0, 1e18, "N/m^2"),
+    "tangential_stiffness": (0.0, 1e18, "N/m^2"),
+}
+
+# Echoed keys and values in error messages are cut to about this many characters (a 100 MB
+# key, a 400-digit integer or a list nested 100 000 deep must not flood the terminal).
+_ECHO = reprlib.Repr()
+_ECHO.maxstring = 80
+_ECHO.maxother = 80
+_ECHO.maxlong = 40
+_ECHO.maxlevel = 3
+_ECHO.maxlist = _ECHO.maxtuple = _ECHO.maxdict = _ECHO.maxset = 4
+
+
+def short_repr(value: object) -> str:
+    """``repr(value)`` cut to about 80 characters, for error messages."""
+    try:
+        return _ECHO.repr(value)
+    except (RecursionError, ValueError):  # ValueError: int too long for str()
+        return f"<{type(value).__name__}>"
+
+
+def _valid_range(name: str) -> str:
+    """The valid range of a field as written in messages: ``[1e-03, 1e+02] m``."""
+    low, high, unit = BANDS[name]
+    return f"[{low:.0e}, {high:.0e}] {unit}" if low else f"[0, {high:.0e}] {unit}"
+
+
+def _check_field(name: str, value: object) -> float:
+    """``value`` as a float inside the field's band; TypeError/ValueError otherwise."""
+    valid = _valid_range(name)
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise TypeError(
+            f"{name} must be a real number in {valid}, got {short_repr(value)} "
+            f"({type(value).__name__})."
+        )
+    try:
+        number = float(value)
+    except OverflowError:
+        raise ValueError(
+            f"{name} must be finite, in {valid}, got an integer of {value.bit_length()} bits, "
+            "too large for a float."
+        ) from None
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be finite, in {valid}, got {short_repr(value)}.")
+    low, high, _ = BANDS[name]
+    if not low <= number <= high or (number == 0 and name not in _MAY_BE_ZERO):
+        raise ValueError(
+            f"{name} must be in {valid}, got {short_repr(value)} (outside this generous band "
+            "the model's numbers overflow or lose their precision)."
+        )
+    return number
+
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class TyreParams:
     """In-plane tyre belt on an elastic sidewall foundation (SI units throughout).
 
-    Defaults are Table 1 of the paper (after Zegelaar).
+    Defaults are Table 1 of the paper (after Zegelaar). Each field must lie in a generous
+    band (:data:`BANDS`, e.g. a radius in [1 um, 1000 km]) outside which the models' numbers
+    overflow; pressure and the two foundation stiffnesses may also be zero.
 
     Attributes:
         elastic_modulus: Belt elastic modulus E [Pa].
@@ -62,24 +132,16 @@ class TyreParams:
     tangential_stiffness: float = 0.6487e6
 
     def __post_init__(self) -> None:
-        """Validates every field: finite, non-negative or positive as documented."""
+        """Validates every field: a finite real number inside its band (:data:`BANDS`).
+
+        Raises:
+            TypeError: For a value that is not a real number.
+            ValueError: For a value outside its band (the message states the band).
+        """
         for field in dataclasses.fields(self):
-            value = getattr(self, field.name)
-            valid = "[0, inf)" if field.name in _MAY_BE_ZERO else "(0, inf)"
-            if isinstance(value, bool) or not isinstance(value, int | float):
-                raise TypeError(
-                    f"{field.name} must be a real number in {valid}, got {value!r} "
-                    f"({type(value).__name__})."
-                )
-            if not math.isfinite(value):
-                raise ValueError(f"{field.name} must be finite, in {valid}, got {value!r}.")
-            if field.name in _MAY_BE_ZERO:
-                if value < 0:
-                    raise ValueError(f"{field.name} must be in {valid}, got {value!r}.")
-            elif value <= 0:
-                raise ValueError(f"{field.name} must be in {valid}, got {value!r}.")
+            value = _check_field(field.name, getattr(self, field.name))
             # Store plain floats so that JSON round trips and hashing are stable.
-            object.__setattr__(self, field.name, float(value))
+            object.__setattr__(self, field.name, value)
 
     # Derived quantities (never stored twice).
 
@@ -149,10 +211,12 @@ _PAPER_TO_SI = {
 
 
 def _check_keys(values: Mapping[str, Any], source: str) -> None:
-    unknown = sorted(set(values) - set(_FIELDS))
+    unknown = sorted((k for k in values if k not in _FIELDS), key=str)
     if unknown:
+        shown = ", ".join(short_repr(k) for k in unknown[:5])
+        more = f" and {len(unknown) - 5} more" if len(unknown) > 5 else ""
         raise ValueError(
-            f"unknown parameter key(s) {unknown} in {source}; valid keys are {list(_FIELDS)}."
+            f"unknown parameter key(s) [{shown}]{more} in {source}; valid keys are {list(_FIELDS)}."
         )
 
 
@@ -210,9 +274,13 @@ def _scale_decimal(value: float, scale: float) -> float:
     strings instead gives the double nearest to 0.0031, so Table 1 in paper units converts
     exactly to the SI defaults. Non-finite values pass through (and fail validation).
     """
-    if not math.isfinite(value):
-        return float(value)
-    return float(decimal.Decimal(repr(float(value))) * decimal.Decimal(repr(scale)))
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond any float: TyreParams refuses it, by name
+        return value
+    if not math.isfinite(number):
+        return number
+    return float(decimal.Decimal(repr(number)) * decimal.Decimal(repr(scale)))
 
 
 def load_params(path: str | os.PathLike[str]) -> TyreParams:
@@ -234,28 +302,36 @@ def load_params(path: str | os.PathLike[str]) -> TyreParams:
     """
     path = os.fspath(path)
     suffix = os.path.splitext(path)[1].lower()
+    if suffix not in (".json", ".toml"):
+        raise ValueError(
+            f"parameter file {path!r} must end in .json or .toml, got {suffix or 'none'!r}."
+        )
     with open(path, "rb") as f:
         raw = f.read()
     try:
+        text = raw.decode("utf-8")
         if suffix == ".json":
-            values = json.loads(raw.decode("utf-8"))
-        elif suffix == ".toml":
-            values = tomllib.loads(raw.decode("utf-8"))
+            values = json.loads(text)
+        else:
+            values = tomllib.loads(text)
             if set(values) == {"tyre"} and isinstance(values["tyre"], dict):
                 values = values["tyre"]
-        else:
-            raise ValueError(
-                f"parameter file {path!r} must end in .json or .toml, got {suffix or 'none'!r}."
-            )
-    except (json.JSONDecodeError, tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-        raise ValueError(f"cannot parse parameter file {path!r}: {e}") from e
+    except RecursionError:
+        raise ValueError(
+            f"cannot parse parameter file {path!r}: nested too deeply (a flat table of "
+            "keys is expected)."
+        ) from None
+    except ValueError as e:  # JSON and TOML decode errors, bad UTF-8, ints over 4300 digits
+        raise ValueError(f"cannot parse parameter file {path!r}: {str(e)[:200]}") from None
     if not isinstance(values, dict):
-        raise ValueError(f"parameter file {path!r} must hold a table of keys, got {values!r}.")
+        raise ValueError(
+            f"parameter file {path!r} must hold a table of keys, got {short_repr(values)}."
+        )
     return params_from_dict(values, source=path)
 
 
 def save_params(params: TyreParams, path: str | os.PathLike[str]) -> None:
-    """Writes parameters as JSON in SI units (full precision)."""
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(params.to_dict(), f, indent=2)
-        f.write("\n")
+    """Writes parameters as JSON in SI units (full precision), atomically."""
+    from tyremjc._atomic import write_text
+
+    write_text(path, json.dumps(params.to_dict(), indent=2) + "\n")

@@ -15,6 +15,7 @@ from tyremjc.theory import fe
 # direction "none").
 RECORD_KEYS = {"freq_hz", "n", "group", "radial_fraction", "ring_freq_hz"}
 RECORD_KEYS |= {"freq_fixed_hz", "direction"}
+RECORD_KEYS |= {"shape"}  # issue 20: torsion, breathing, translation, bending, ...
 
 
 def _json(capsys, argv):

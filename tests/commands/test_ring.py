@@ -12,7 +12,7 @@ from tyremjc.params import TyreParams
 
 # Table 1 frequencies (DESIGN.md) are quoted to 0.1 Hz; the table prints 0.01 Hz.
 _TABLE1_ATOL_HZ = 0.05
-_RECORD_KEYS = {"n", "group", "freq_hz", "radial_amplitude", "tangential_amplitude"}
+_RECORD_KEYS = {"n", "group", "freq_hz", "radial_amplitude", "tangential_amplitude", "shape"}
 
 
 def _run(capsys, argv):
@@ -41,6 +41,12 @@ def test_json_output(capsys):
     # Torsional zero mode, eq. 7: sqrt(k_theta / (rho b d)).
     torsional = math.sqrt(0.6487e6 / (8100 * 0.152 * 0.0031)) / (2 * math.pi)
     assert by_key[0, "radial"]["freq_hz"] == pytest.approx(torsional, rel=1e-13)
+    # The shapes named (issue 20): the radial group's n = 0 is the torsion about the rim.
+    assert by_key[0, "radial"]["shape"] == "torsion"
+    assert by_key[0, "tangential"]["shape"] == "breathing"
+    assert by_key[1, "radial"]["shape"] == "translation"
+    assert {by_key[n, "radial"]["shape"] for n in range(2, 6)} == {"bending"}
+    assert {by_key[n, "tangential"]["shape"] for n in range(1, 6)} == {"extension"}
 
 
 def test_json_output_with_params_file(capsys, tmp_path):
@@ -59,12 +65,21 @@ def test_table_output(capsys):
     rc, out, err = _run(capsys, ["ring"])
     assert rc == 0 and err == ""
     lines = out.splitlines()
-    assert "radial [Hz]" in lines[1] and "tangential [Hz]" in lines[1]
-    rows = [line.split() for line in lines[2:]]
+    # The amplitude columns are named, and every shape.
+    assert lines[1] == "A: radial amplitude, B: tangential amplitude (the larger of the two is 1)"
+    assert "radial [Hz]" in lines[2] and "tangential [Hz]" in lines[2] and "shape" in lines[2]
+    rows = [line.split() for line in lines[3:]]
     assert [int(r[0]) for r in rows] == list(range(11))  # default --n-max 10
     for n, expected in [(0, 65.6), (1, 88.3), (2, 108.2), (3, 127.0), (4, 148.4)]:
         assert float(rows[n][1]) == pytest.approx(expected, abs=_TABLE1_ATOL_HZ)
-    assert float(rows[0][4]) == pytest.approx(612.0, abs=0.5)  # breathing, "about 612 Hz"
+    assert float(rows[0][5]) == pytest.approx(612.0, abs=0.5)  # breathing, "about 612 Hz"
+    assert (rows[0][4], rows[0][8], rows[1][4], rows[2][4]) == (
+        "torsion",
+        "breathing",
+        "translation",
+        "bending",
+    )
+    assert all(line == line.rstrip() for line in lines)
 
 
 @pytest.mark.parametrize(

@@ -376,11 +376,42 @@ def _matrices_from_transition(lin: Linearization) -> tuple[np.ndarray, np.ndarra
     return 0.5 * (stiffness + stiffness.T), 0.5 * (damping + damping.T)
 
 
+# Eigenvalues w^2 down to -_NEGATIVE_RTOL max|w^2| are finite-difference noise about a zero
+# mode (measured: 2e-16 relative for a free rotation, m = 16..256, both methods); below it
+# the linearised model is unstable and has no frequency there.
+_NEGATIVE_RTOL = 1e-9
+
+
+def _check_stable(w2: np.ndarray, scale: float) -> None:
+    """Raises a ValueError if an eigenvalue w^2 is negative beyond round-off (an unstable mode).
+
+    Args:
+        w2: Eigenvalues w^2 [rad^2/s^2].
+        scale: The largest |w^2| of the problem [rad^2/s^2].
+    """
+    bad = w2[w2 < -_NEGATIVE_RTOL * scale]
+    if bad.size:
+        lowest = float(bad.min())
+        raise ValueError(
+            f"the linearised tyre is unstable: {bad.size} negative eigenvalue(s) w^2, the "
+            f"lowest {lowest:.4g} rad^2/s^2 (a mode growing at {np.sqrt(-lowest) / (2 * np.pi):.4g}"
+            " Hz instead of oscillating), so no frequency is defined: the belt buckles at "
+            "this state (check pressure against radial_stiffness and tangential_stiffness, "
+            "and the linearisation point qpos), or the finite differences broke down on a "
+            "very stiff model (try method='inverse')."
+        )
+
+
 def _modes_from_matrices(
     stiffness: np.ndarray, damping: np.ndarray, mass: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Generalized symmetric eigenproblem; damping ratios by modal projection."""
+    """Generalized symmetric eigenproblem; damping ratios by modal projection.
+
+    Raises:
+        ValueError: If an eigenvalue is negative beyond round-off (unstable).
+    """
     w2, vec = scipy.linalg.eigh(stiffness, mass)
+    _check_stable(w2, float(np.abs(w2).max(initial=0.0)))
     omega = np.sqrt(np.clip(w2, 0.0, None))
     # Modal damping phi^T C phi / (2 omega): exact for damping the modes diagonalise
     # (stiffness-proportional), first order otherwise.
@@ -432,11 +463,15 @@ def _circulant_modes(
     mass_sparse = scipy.sparse.csr_array(mass)
     nodes = np.arange(m)
     omegas, zetas, shapes = [], [], []
+    solved = []
     for n in range(m // 2 + 1):
         phase = np.exp(2j * np.pi * n * nodes / m)
         k_n, c_n, m_n = (np.tensordot(phase, b, axes=(0, 0)) for b in (k_b, c_b, m_b))
         k_n, c_n, m_n = (0.5 * (x + x.conj().T) for x in (k_n, c_n, m_n))
-        w2, phi = scipy.linalg.eigh(k_n, m_n)
+        solved.append((phase, c_n, *scipy.linalg.eigh(k_n, m_n)))
+    all_w2 = np.concatenate([w2 for *_, w2, _ in solved])
+    _check_stable(all_w2, float(np.abs(all_w2).max(initial=0.0)))
+    for n, (phase, c_n, w2, phi) in enumerate(solved):
         for j in range(a):
             wave = np.outer(phase, phi[:, j]).reshape(-1)
             parts = [wave.real] if n in (0, m // 2) else [wave.real, wave.imag]
@@ -521,7 +556,9 @@ def modal_analysis(
         The modes, sorted by frequency, with classification.
 
     Raises:
-        ValueError: If the rim is not fixed, or the linear map is unstable.
+        ValueError: If the rim is not fixed, or the linear map is unstable (a negative
+            eigenvalue w^2 beyond round-off, or an explicit map that does not oscillate at
+            this timestep).
     """
     if config.rim is not RimMount.FIXED:
         raise ValueError(

@@ -18,6 +18,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from tyremjc._atomic import write_text
 from tyremjc.build.config import Integrator
 from tyremjc.build.config import Pretension
 from tyremjc.build.config import RimMount
@@ -46,6 +47,7 @@ __all__ = [
     "load_dm_control",
     "quarter_car",
     "save_model_dir",
+    "save_xml",
     "scene_xml",
     "to_xml",
 ]
@@ -256,19 +258,30 @@ def save_model_dir(
             in scene.xml.
         readme: README text; a generated description if None.
     """
-    os.makedirs(path, exist_ok=True)
+    # Everything is built before the first file is written, and each file is written
+    # atomically: a failed build leaves the folder as it was.
     tyre_config = config.replace(scene=None)
-    spec = build_spec(params, tyre_config)
-    with open(os.path.join(path, "tyre.xml"), "w", encoding="utf-8") as f:
-        f.write(to_xml(spec))
-    with open(os.path.join(path, "scene.xml"), "w", encoding="utf-8") as f:
-        f.write(scene_xml(params, config))
-    with open(os.path.join(path, "params.json"), "w", encoding="utf-8") as f:
-        json.dump({"tyre": params.to_dict(), "model": config_to_dict(config)}, f, indent=2)
-        f.write("\n")
+    files = {
+        "tyre.xml": to_xml(build_spec(params, tyre_config)),
+        "scene.xml": scene_xml(params, config),
+        "params.json": json.dumps(
+            {"tyre": params.to_dict(), "model": config_to_dict(config)}, indent=2
+        )
+        + "\n",
+    }
     if readme is not None:
-        with open(os.path.join(path, "README.md"), "w", encoding="utf-8") as f:
-            f.write(readme)
+        files["README.md"] = readme
+    os.makedirs(path, exist_ok=True)
+    for name, text in files.items():
+        write_text(os.path.join(path, name), text)
+
+
+def save_xml(path: str | os.PathLike[str], spec: mujoco.MjSpec) -> None:
+    """Writes one self-contained MJCF file (:func:`to_xml`), atomically.
+
+    The XML is made before the file is opened, so a failure leaves no empty file.
+    """
+    write_text(path, to_xml(spec))
 
 
 def load_model_dir(path: str | os.PathLike[str]) -> tuple[TyreParams, TyreModelConfig]:

@@ -13,6 +13,8 @@ from tyremjc.analysis import spinning
 from tyremjc.analysis.spinning import SpinState
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tyre import build_model
+from tyremjc.commands import check_modal_size
+from tyremjc.commands import mujoco_build_errors
 from tyremjc.params import TyreParams
 from tyremjc.theory.elements import Belt
 from tyremjc.theory.modeid import ModeTable
@@ -31,9 +33,11 @@ def run(
     """
     if args.n_modes is not None:
         raise ValueError("--n-modes is only supported with --method fe.")
+    check_modal_size(m, belt.dofs_per_node, method=method)
     solver = args.solver if args.solver in _TRANSITION_SOLVERS else "auto"
     config = TyreModelConfig(belt=belt, m=m, rim="fixed", scene=False, formulation=args.formulation)
-    model = build_model(params, config)
+    with mujoco_build_errors():
+        model = build_model(params, config)
     result = modal.modal_analysis(model, params, config, method=method, solver=solver)
     info = {
         "mass": "lumped",

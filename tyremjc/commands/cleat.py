@@ -5,12 +5,11 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import os
 import pathlib
-import tempfile
 
 import numpy as np
 
+from tyremjc._atomic import atomic_path
 from tyremjc.build.scene import Cleat
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
@@ -47,14 +46,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _atomic_write(path: pathlib.Path, write) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    with atomic_path(path) as tmp:
+        write(str(tmp))
 
 
 def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -> list[str]:

@@ -7,17 +7,34 @@
 4. a drop onto the ground, and its video;
 5. a mode animation (a mosaic of the lowest distinct modes).
 
-Prints a summary and writes ``summary.json`` with every number.
+Prints a summary and writes ``summary.json`` with every number; ``drop.json`` holds the
+same keys and numbers as ``tyremjc drop --json``. The output folder, OpenGL and the size
+of the runs are checked before the first step; every file is written atomically.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import time
 
 import numpy as np
+
+from tyremjc._atomic import write_text
+from tyremjc.commands import add_force_argument
+from tyremjc.commands import add_progress_argument
+from tyremjc.commands import check_output_dir
+from tyremjc.commands import check_work
+from tyremjc.commands import dumps_json
+from tyremjc.commands import progress_from_args
+
+_DESCRIPTION = (
+    "The whole project end to end, into renders/demo/: (1) the analytical ring's modes "
+    "(eq. 3); (2) the MuJoCo beam+string tyre on a fixed rim, modes from mjd_transitionFD "
+    "against the ring and the lumped FE twin; (3) the dynamic inflation at 220 kPa with the "
+    "string sidewall, and its video; (4) a drop onto the ground, and its video; (5) a mode "
+    "animation (a mosaic of the lowest distinct modes). Writes summary.json with every number."
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -25,11 +42,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "demo",
         help="run the main job end to end (ring, MuJoCo modes, inflation, drop, videos)",
-        description=__doc__.split("\n\n")[0],
+        description=_DESCRIPTION,
     )
-    p.add_argument("--out", default=os.path.join("renders", "demo"), help="output folder")
+    p.add_argument(
+        "--out", default=os.path.join("renders", "demo"), help="output folder (default %(default)s)"
+    )
     p.add_argument("-m", dest="m", type=int, default=64, help="belt elements (default 64)")
     p.add_argument("--no-video", action="store_true", help="skip the renders")
+    add_progress_argument(p)
+    add_force_argument(p)
     p.set_defaults(run=run)
 
 
@@ -46,6 +67,8 @@ def _done(start: float) -> float:
 
 def run(args: argparse.Namespace) -> int:
     """Runs the demo."""
+    import sys
+
     from tyremjc.analysis import modal
     from tyremjc.build.config import TyreModelConfig
     from tyremjc.build.tyre import build_model
@@ -56,15 +79,39 @@ def run(args: argparse.Namespace) -> int:
     from tyremjc.theory import ring as reference
 
     out = args.out
-    os.makedirs(out, exist_ok=True)
     params = TyreParams()
+    progress = progress_from_args(args)
+    # Everything that can be checked is, before the first step: the folder, OpenGL, the
+    # size of the runs.
+    check_output_dir(out, "--out")
+    if not args.no_video:
+        from tyremjc.viz import render
+
+        try:
+            render.check_gl()
+        except render.GLUnavailableError as e:
+            print(f"tyremjc demo: error: {e} (or run with --no-video)", file=sys.stderr)
+            return 4
+    options = inflation.InflationOptions(m=args.m)
+    drop_options = drop.DropOptions(
+        tyre=drop.DROP_TYRE.replace(m=args.m), qpos_interval=None if args.no_video else 2e-3
+    )
+    check_work(
+        inflation.work_estimate(params, 220e3, options),
+        args,
+        what="demo inflation",
+        advice="a smaller -m",
+    )
+    check_work(
+        drop.work_estimate(params, drop_options), args, what="demo drop", advice="a smaller -m"
+    )
+    os.makedirs(out, exist_ok=True)
     summary: dict = {"params": params.to_dict(), "m": args.m, "files": []}
     t_all = time.perf_counter()
 
     def write_json(name: str, obj: object) -> None:
         path = os.path.join(out, name)
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(obj, f, indent=2)
+        write_text(path, dumps_json(obj))
         summary["files"].append(path)
 
     # 1. Ring.
@@ -90,7 +137,10 @@ def run(args: argparse.Namespace) -> int:
     for n in range(n_show):
         print(f"      {n:2d}   {freq[n]:10.2f}   {ring.freq_hz[n, 0]:9.2f}   {ratio[n]:.4f}")
     print(f"      MuJoCo vs lumped FE twin: max relative difference {twin_err:.1e}")
-    write_json("modes.json", {"modes": result.to_records()})
+    records = result.to_records()
+    for rec, shape in zip(records, result.table.shape_names, strict=True):
+        rec["shape"] = str(shape)
+    write_json("modes.json", {"modes": records})
     summary["modes"] = {
         "radial_hz": freq[:n_show].tolist(),
         "ratio_to_ring": ratio.tolist(),
@@ -100,8 +150,7 @@ def run(args: argparse.Namespace) -> int:
 
     # 3. Inflation.
     start = _step(3, "dynamic inflation to 220 kPa with the string sidewall (section 5)")
-    options = inflation.InflationOptions(m=args.m)
-    inflated = inflation.inflate(params, 220e3, options)
+    inflated = inflation.inflate(params, 220e3, options, progress=progress)
     rec = inflated.to_dict()
     print(
         f"      L = {inflated.equilibrium_distance_m * 1e3:.3f} mm "
@@ -114,27 +163,19 @@ def run(args: argparse.Namespace) -> int:
 
     # 4. Drop.
     start = _step(4, "drop onto the ground (free rim, contact, gravity)")
-    drop_options = drop.DropOptions(
-        tyre=drop.DROP_TYRE.replace(m=args.m), qpos_interval=None if args.no_video else 2e-3
+    dropped = drop.drop_test(params, drop_options, progress="drop" if progress else False)
+    # The keys and numbers of `tyremjc drop --json` (DropResult.summary).
+    summary_drop = dropped.summary()
+    settled = (
+        f"settled at t = {dropped.settle_time:.2f} s"
+        if dropped.settled
+        else f"not settled after {dropped.sim_time:.2f} s"
     )
-    dropped = drop.drop_test(params, drop_options, progress="drop")
-    summary_drop = {
-        "peak_force_n": dropped.peak_force,
-        "max_deflection_m": dropped.max_deflection,
-        "static_deflection_m": dropped.static_deflection,
-        "contact_length_m": dropped.contact_length,
-        "bounce_count": dropped.bounce_count,
-        "settled": dropped.settled,
-        "sim_time_s": dropped.sim_time,
-        "wall_time_s": dropped.wall_time,
-        "real_time_factor": dropped.real_time_factor,
-    }
     print(
         f"      peak force {dropped.peak_force:.0f} N, max deflection "
         f"{dropped.max_deflection * 1e3:.2f} mm, static {dropped.static_deflection * 1e3:.2f} "
-        f"mm, contact length {dropped.contact_length * 1e3:.1f} mm, "
-        f"{'settled' if dropped.settled else 'not settled'} after {dropped.sim_time:.2f} s "
-        f"simulated ({dropped.real_time_factor:.2f}x real time)"
+        f"mm, contact length {dropped.contact_length * 1e3:.1f} mm, {settled} "
+        f"({dropped.real_time_factor:.2f}x real time)"
     )
     write_json("drop.json", summary_drop)
     summary["drop"] = summary_drop | {"wall_s": _done(start)}
@@ -148,7 +189,6 @@ def run(args: argparse.Namespace) -> int:
         from tyremjc.viz import sim_videos
         from tyremjc.viz import video
 
-        render.check_gl()
         picks = render.parse_modes("n0r,n1r,n2r,n3r,n4r,n5r,n0t,n1t", result.table)
         frames = render.mode_mosaic(
             model, result, picks, columns=4, animation=render.ModeAnimation(duration=2.0)

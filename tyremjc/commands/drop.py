@@ -3,28 +3,45 @@
 Prints a short summary, or with ``--json`` one JSON object whose keys include
 ``peak_force_n, max_deflection_m, static_deflection_m, contact_length_m, settled,
 sim_time_s, wall_time_s`` (see :meth:`tyremjc.sim.drop.DropResult.summary`). ``--out DIR``
-also writes the time series (NPZ and CSV), the summary and the parameters; ``--video PATH``
-renders the drop (needs :mod:`tyremjc.viz.render`).
+also writes the time series (NPZ and CSV), a plot of force, deflection and energies
+against time (PNG), the summary and the parameters; ``--video PATH`` renders the drop (a
+camera fixed to the ground looking at the contact, ``--magnify`` to exaggerate the
+deformation, the ground force beside it; needs :mod:`tyremjc.viz.render`).
+
+Everything that can be checked is checked before the simulation: the output paths, the
+video format and OpenGL, and the size of the run (steps = duration / timestep, refused
+above :data:`tyremjc.sim.stepping.MAX_STEPS` or an estimated
+:data:`tyremjc.sim.stepping.MAX_WALL_S` unless ``--force``). Every file is written
+atomically: an interrupted run (exit 130) leaves no truncated file.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import pathlib
 import sys
 from collections.abc import Sequence
 from typing import NamedTuple
 
+from tyremjc._atomic import write_text
 from tyremjc.build.config import RimParams
 from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_force_argument
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_progress_argument
+from tyremjc.commands import check_output_dir
+from tyremjc.commands import check_output_file
+from tyremjc.commands import check_work
+from tyremjc.commands import dumps_json
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.commands import progress_from_args
 from tyremjc.sim import drop
 from tyremjc.sim.drop import DROP_TYRE
 from tyremjc.sim.drop import DropOptions
+
+VIDEO_SUFFIXES = (".mp4", ".gif")
 
 
 class _FloatOption(NamedTuple):
@@ -98,7 +115,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=None,
         help="timestep [s] (default: the formulation's automatic one)",
     )
-    p.add_argument("--video", metavar="PATH", default=None, help="render the drop to a video")
+    p.add_argument(
+        "--video", metavar="PATH", default=None, help="render the drop to a video (.mp4, .gif)"
+    )
+    p.add_argument(
+        "--magnify",
+        type=float,
+        default=1.0,
+        help="video: factor on the deformation (belt and rim height about the touch-down "
+        "shape), written on the frames (default 1: true scale)",
+    )
     p.add_argument("--video-fps", type=float, default=30.0, help="video frame rate (default 30)")
     p.add_argument(
         "--video-speed",
@@ -114,13 +140,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         f"... (default {d.tyre.formulation})",
     )
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.add_argument("--out", metavar="DIR", default=None, help="write time series and summary")
     p.add_argument(
-        "--progress",
-        action=argparse.BooleanOptionalAction,
+        "--out",
+        metavar="DIR",
         default=None,
-        help="progress bar on stderr (default: when stderr is a terminal)",
+        help="write time series (NPZ, CSV), a plot (PNG), the summary and the parameters",
     )
+    add_progress_argument(p)
+    add_force_argument(p)
     p.set_defaults(run=run)
 
 
@@ -170,6 +197,12 @@ def options_from_args(args: argparse.Namespace) -> DropOptions:
     )
 
 
+def _video_seconds(args: argparse.Namespace, result: drop.DropResult) -> float:
+    """Video length: the simulated span at ``--video-speed``."""
+    span = float(result.qpos_time[-1] - result.qpos_time[0]) if len(result.qpos_time) else 0.0
+    return max(span / args.video_speed, 1.0 / args.video_fps)
+
+
 def file_stem(options: DropOptions) -> str:
     """Deterministic output name encoding the inputs, e.g. ``drop_beamstring_m64_free_...``."""
     return (
@@ -179,30 +212,69 @@ def file_stem(options: DropOptions) -> str:
     )
 
 
+def check_video(args: argparse.Namespace) -> bool:
+    """Checks ``--video`` before the simulation; returns False if OpenGL is unavailable.
+
+    Raises:
+        ValueError: For a bad suffix or path, a magnification below 1, or no renderer.
+    """
+    check_output_file(args.video, "--video", VIDEO_SUFFIXES)
+    if not args.magnify >= 1:
+        raise ValueError(f"--magnify must be >= 1, got {args.magnify!r}.")
+    render = _render_module()
+    try:
+        render.check_gl()
+    except render.GLUnavailableError as e:
+        print(f"tyremjc drop: error: {e}", file=sys.stderr)
+        return False
+    return True
+
+
+def write_outputs(out: pathlib.Path, result: drop.DropResult, summary: dict) -> None:
+    """Writes ``--out``: NPZ, CSV, the plot, the summary and params.json, each atomically."""
+    from tyremjc.viz import plotting
+    from tyremjc.viz import sim_plots
+
+    options = result.options
+    stem = file_stem(options)
+    result.save_npz(out / f"{stem}.npz")
+    result.save_csv(out / f"{stem}.csv")
+    plotting.save_figure(sim_plots.plot_drop(result), out / f"{stem}.png")
+    write_text(out / f"{stem}_summary.json", dumps_json({**summary, "options": options.to_dict()}))
+    write_text(out / "params.json", dumps_json(result.params.to_dict()))
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     params = params_from_args(args)
     options = options_from_args(args)
-    render = _render_module() if args.video else None
-    progress = sys.stderr.isatty() if args.progress is None else args.progress
-    result = drop.drop_test(params, options, progress=progress)
+    # Everything that can fail is checked before the simulation.
+    if args.out:
+        check_output_dir(args.out, "--out")
+    if args.video and not check_video(args):
+        return 4
+    check_work(
+        drop.work_estimate(params, options),
+        args,
+        what="drop test",
+        advice="a shorter --duration, a larger --timestep, a smaller -m or --damping",
+    )
+    result = drop.drop_test(params, options, progress=progress_from_args(args))
     summary = result.summary()
     if args.out:
-        out = pathlib.Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        stem = file_stem(options)
-        result.save_npz(out / f"{stem}.npz")
-        result.save_csv(out / f"{stem}.csv")
-        (out / f"{stem}_summary.json").write_text(
-            json.dumps({**summary, "options": options.to_dict()}, indent=2) + "\n"
+        write_outputs(pathlib.Path(args.out), result, summary)
+        summary["out"] = str(args.out)
+    if args.video:
+        from tyremjc.viz import sim_videos
+        from tyremjc.viz import video
+
+        settings = sim_videos.VideoSettings(
+            width=640, height=480, fps=args.video_fps, video_seconds=_video_seconds(args, result)
         )
-        (out / "params.json").write_text(json.dumps(params.to_dict(), indent=2) + "\n")
-        summary["out"] = str(out)
-    if render is not None:
-        frames = render.render_trajectory(
-            result.model, result.qpos, result.qpos_time, args.video_fps, args.video_speed
+        frames, _ = sim_videos.drop_frames(
+            result, settings=settings, magnify=args.magnify, progress=progress_from_args(args)
         )
-        render.write_video(args.video, frames, args.video_fps)
+        video.write_video(args.video, frames, args.video_fps)
         summary["video"] = str(args.video)
     if args.json:
         print_json(summary)

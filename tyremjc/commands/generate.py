@@ -9,6 +9,10 @@ from tyremjc import model as tyre_model
 from tyremjc.build import mjcf_io
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import check_output_dir
+from tyremjc.commands import check_output_file
+from tyremjc.commands import choice
+from tyremjc.commands import mujoco_build_errors
 from tyremjc.commands import params_from_args
 
 
@@ -24,6 +28,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_belt_arguments(p)
     p.add_argument(
         "--rim",
+        type=choice,
         choices=("fixed", "free", "rig"),
         default="fixed",
         help="rim mounting (default fixed)",
@@ -71,17 +76,19 @@ def run(args: argparse.Namespace) -> int:
         formulation=args.formulation,
     )
     out = args.output
-    if out.endswith(os.sep) or os.path.isdir(out):
-        mjcf_io.save_model_dir(out, params, config)
+    # The path is checked before the build, and the file written only once the XML is made
+    # (atomically): a failed build leaves no empty file behind.
+    if out.endswith(("/", os.sep)) or os.path.isdir(out):
+        check_output_dir(out, "-o")
+        with mujoco_build_errors():
+            mjcf_io.save_model_dir(out, params, config)
         target = os.path.join(out, "scene.xml")
     else:
         if not out.endswith(".xml"):
             raise ValueError(f"-o must be a .xml file or a folder, got {out!r}.")
-        parent = os.path.dirname(out)
-        if parent:
-            os.makedirs(parent, exist_ok=True)
-        with open(out, "w", encoding="utf-8") as f:
-            f.write(mjcf_io.to_xml(tyre_model.build_spec(params, config)))
+        check_output_file(out, "-o", (".xml",))
+        with mujoco_build_errors():
+            mjcf_io.save_xml(out, tyre_model.build_spec(params, config))
         target = out
     print(
         f"wrote {target} ({config.belt.value}, m = {config.m}, rim {config.rim.value}, "

@@ -1,13 +1,27 @@
-"""``tyremjc inflate``: dynamic inflation with the string sidewall; equilibrium and k_r."""
+"""``tyremjc inflate``: dynamic inflation with the string sidewall; equilibrium and k_r.
+
+``--out DIR`` writes the settling history (CSV), a plot of deflection, sidewall force and
+kinetic energy against time (PNG), the summary and the parameters (JSON), each atomically.
+The output folder and the size of the run are checked before it starts (``--force`` lifts
+the work limit).
+"""
 
 from __future__ import annotations
 
 import argparse
+import pathlib
 
+from tyremjc._atomic import write_text
 from tyremjc.commands import add_belt_arguments
+from tyremjc.commands import add_force_argument
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_progress_argument
+from tyremjc.commands import check_output_dir
+from tyremjc.commands import check_work
+from tyremjc.commands import dumps_json
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.commands import progress_from_args
 from tyremjc.sim import inflation
 from tyremjc.theory.sidewall import SidewallGeometry
 
@@ -39,6 +53,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sidewalls", type=int, default=2, help="number of sidewalls (default 2)")
     p.add_argument("--max-time", type=float, default=0.05, help="simulated time limit [s]")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        default=None,
+        help="write the settling history (CSV), a plot (PNG), the summary and the parameters",
+    )
+    add_progress_argument(p)
+    add_force_argument(p)
     p.set_defaults(run=run)
 
 
@@ -58,10 +80,22 @@ def run(args: argparse.Namespace) -> int:
     options = inflation.InflationOptions(
         geometry=geometry, belt=args.belt, m=args.m, max_time=args.max_time
     )
-    result = inflation.inflate(params, args.pressure_kpa * 1e3, options, progress=not args.json)
+    if args.out:
+        check_output_dir(args.out, "--out")
+    pressure = args.pressure_kpa * 1e3
+    check_work(
+        inflation.work_estimate(params, pressure, options),
+        args,
+        what="inflation",
+        advice="a shorter --max-time or a smaller -m",
+    )
+    result = inflation.inflate(params, pressure, options, progress=progress_from_args(args))
     out = result.to_dict()
     out["n_sidewalls"] = geometry.n_sidewalls
     out["table1_radial_stiffness"] = 1.929e6
+    if args.out:
+        _write_outputs(pathlib.Path(args.out), params, result, options, out)
+        out["out"] = str(args.out)
     if args.json:
         print_json(out)
         return 0
@@ -84,4 +118,28 @@ def run(args: argparse.Namespace) -> int:
         f"  settled after            {result.settle_time_s * 1e3:10.3f} ms simulated, "
         f"{result.wall_time_s:.2f} s wall, {result.steps} steps"
     )
+    if args.out:
+        print(f"  wrote {args.out}/{_stem(args)}.*")
     return 0
+
+
+def _stem(args: argparse.Namespace) -> str:
+    return f"inflate_{args.belt}_m{args.m}_{args.pressure_kpa:g}kPa"
+
+
+def _write_outputs(
+    folder: pathlib.Path,
+    params: object,
+    result: inflation.InflationResult,
+    options: inflation.InflationOptions,
+    summary: dict,
+) -> None:
+    from tyremjc.viz import plotting
+    from tyremjc.viz import sim_plots
+
+    stem = f"inflate_{options.belt.value}_m{options.m}_{result.pressure_pa / 1e3:g}kPa"
+    inflation.save_result(result, folder / f"{stem}.csv")
+    force = inflation.sidewall_force_history(result, options)
+    plotting.save_figure(sim_plots.plot_inflation(result, force), folder / f"{stem}.png")
+    write_text(folder / f"{stem}_summary.json", dumps_json(summary))
+    write_text(folder / "params.json", dumps_json(params.to_dict()))

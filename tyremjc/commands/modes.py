@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import check_modal_size
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
 from tyremjc.params import TyreParams
@@ -56,6 +57,8 @@ def _run_fe(args: argparse.Namespace, params: TyreParams, belt: Belt, m: int) ->
             f"--formulation {args.formulation} is a MuJoCo model option: use --method "
             "transition (the finite-element belt of --method fe is the exact one)."
         )
+    if args.solver == "dense":  # full (a m)^2 matrices: refuse what cannot fit, up front
+        check_modal_size(m, belt.dofs_per_node, method="fe")
     result = fe.solve_modes(
         params,
         belt,
@@ -240,6 +243,8 @@ def run(args: argparse.Namespace) -> int:
     result = _run_method(args, params, belt, m)
     table = result.table
     records = table.to_records()
+    for rec, shape in zip(records, table.shape_names, strict=True):
+        rec["shape"] = str(shape)  # torsion, breathing, translation, bending, ...
     if args.json:
         out: dict[str, Any] = {"belt": belt.value, "m": m, "method": args.method}
         out.update(result.info)
@@ -260,15 +265,17 @@ def run(args: argparse.Namespace) -> int:
         f"({len(records)} of {belt.dofs_per_node * m} modes)"
     )
     print(
-        f"{'#':>5} {'freq [Hz]':>12} {'n':>4}  {'group':<10} {'radial':>7} {'ring [Hz]':>12} "
-        f"{'ratio':>8}"
+        f"{'#':>5} {'freq [Hz]':>12} {'n':>4}  {'group':<10} {'shape':<11} {'radial':>7} "
+        f"{'ring [Hz]':>12} {'ratio':>8}"
     )
     for i, rec in enumerate(records):
         ring = rec["ring_freq_hz"]
-        ratio = None if ring is None else rec["freq_hz"] / ring
+        # No ratio to a 0 Hz ring mode (k_theta = 0: the free rotation).
+        ratio = None if not ring else rec["freq_hz"] / ring
         print(
             f"{i + 1:>5} {rec['freq_hz']:>12.2f} {rec['n']:>4}  {rec['group']:<10} "
-            f"{rec['radial_fraction']:>7.3f} {_fmt(ring, '.2f', 12)} {_fmt(ratio, '.4f', 8)}"
+            f"{rec['shape']:<11} {rec['radial_fraction']:>7.3f} {_fmt(ring, '.2f', 12)} "
+            f"{_fmt(ratio, '.4f', 8)}"
         )
     errors = table.doubling_errors()
     if errors:

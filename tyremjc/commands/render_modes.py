@@ -7,15 +7,21 @@ time slowed (``--period`` seconds of video per cycle, whatever the frequency); b
 written on the frames (:mod:`tyremjc.viz.render`).
 
 ``--modes`` selects modes by comma-separated items: ``k`` (1-based index in frequency
-order), ``a-b`` (inclusive range), or ``n<N><g>`` for the lowest mode of modal number N in
-group g (``r`` radial, ``t`` tangential, ``rot`` rotation), e.g. ``1-6``, ``2,3,7``,
-``n2r,n3r``. Several modes are tiled into a grid (``--layout grid``, ``--width`` and
-``--height`` are then the tile size) or played one after the other (``--layout sequence``).
+order), ``a-b`` (inclusive range), ``d<k>`` or ``d<a>-<b>`` (the same among the distinct
+modes, each repeated pair once: the default ``d1-6`` is the six lowest distinct modes), or
+``n<N><g>`` for the lowest mode of modal number N in group g (``r`` radial, ``t``
+tangential, ``rot`` rotation), e.g. ``1-6``, ``2,3,7``, ``n2r,n3r``. Several modes are tiled
+into a grid (``--layout grid``, ``--width-px`` and ``--height-px`` are then the tile size)
+or played one after the other (``--layout sequence``). Each tile names the mode's shape
+(torsion, breathing, translation, bending, ...).
 
 The output defaults to ``renders/modes/<belt>_m<M>_modes<SPEC>_<W>x<H>.<ext>``; ``-o`` names
 a file (its suffix, .mp4, .gif or .png, picks the format; .png is a still at the largest
 displacement) or a folder. A JSON file with the inputs and the rendered modes is written
-next to it. Exit status 4 means no OpenGL context could be made (see ``MUJOCO_GL``).
+next to it. The default frame size is 640 x 480 per tile, and for a GIF a size that keeps
+the whole mosaic about 800 px wide (it fits a README). ``--width`` and ``--height`` are the
+deprecated spellings of ``--width-px`` and ``--height-px``. Exit status 4 means no OpenGL
+context could be made (see ``MUJOCO_GL``).
 """
 
 from __future__ import annotations
@@ -30,12 +36,23 @@ import sys
 
 import numpy as np
 
+from tyremjc._atomic import write_text
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_pixel_arguments
+from tyremjc.commands import add_progress_argument
+from tyremjc.commands import check_modal_size
+from tyremjc.commands import check_output_file
+from tyremjc.commands import choice
+from tyremjc.commands import mujoco_build_errors
 from tyremjc.commands import params_from_args
+from tyremjc.commands import progress_from_args
 
 DEFAULT_DIR = pathlib.Path("renders") / "modes"
+DEFAULT_MODES = "d1-6"
 _FORMATS = ("mp4", "gif", "png")
+# A GIF's default size keeps the whole frame about this wide [px] (a README column).
+_GIF_WIDTH = 800
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -46,22 +63,34 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         description="Animate natural modes of the MuJoCo tyre on a fixed rim: "
         "q = q0 + A sin(2 pi t / T) phi_k, with an exaggerated amplitude A (--amplitude, "
         "times R) and a slowed visual period T (--period), both written on the frames. "
-        "Several modes are tiled (--layout grid; --width/--height are the tile size) or "
+        "Several modes are tiled (--layout grid; --width-px/--height-px are the tile size) or "
         "played in turn (--layout sequence). Exit status 4: no OpenGL context (MUJOCO_GL).",
-        epilog="Mode selection: k (1-based, by frequency), a-b, or n<N><g> with g = r, t or "
-        "rot (e.g. 1-6, 2,3,7, n2r,n3r). Backend: MUJOCO_GL=egl (default), osmesa or glfw.",
+        epilog="Mode selection: k (1-based, by frequency), a-b, d<k> or d<a>-<b> (among the "
+        "distinct modes, each pair once), or n<N><g> with g = r, t or rot (e.g. 1-6, d1-6, "
+        "2,3,7, n2r,n3r). Backend: MUJOCO_GL=egl (default), osmesa or glfw.",
     )
     add_params_argument(p)
     add_belt_arguments(p)
-    p.add_argument("--modes", default="1-6", metavar="SPEC", help="modes to render (default 1-6)")
+    p.add_argument(
+        "--modes",
+        default=DEFAULT_MODES,
+        metavar="SPEC",
+        help=f"modes to render (default {DEFAULT_MODES}: the six lowest, each pair once)",
+    )
     p.add_argument(
         "--method",
+        type=choice,
         choices=("transition", "inverse"),
         default="transition",
         help="modal analysis: mjd_transitionFD or mjd_inverseFD (default transition)",
     )
-    p.add_argument("--width", type=int, default=640, help="frame (tile) width [px] (default 640)")
-    p.add_argument("--height", type=int, default=480, help="frame (tile) height [px] (default 480)")
+    add_pixel_arguments(
+        p,
+        width=None,
+        height=None,
+        what="frame (tile)",
+        note="; 640 x 480, a GIF mosaic about 800 px wide",
+    )
     p.add_argument(
         "--fps", type=float, default=None, help="frame rate [1/s] (default 30; 20 for GIF)"
     )
@@ -103,6 +132,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=None,
         help=f"output file (.mp4, .gif, .png) or folder (default {DEFAULT_DIR}/<name>)",
     )
+    add_progress_argument(p)
     p.set_defaults(run=run)
 
 
@@ -119,6 +149,33 @@ def _output_path(args: argparse.Namespace, name_for: object) -> pathlib.Path:
     return folder / name_for(args.format)
 
 
+def _pixel_size(args: argparse.Namespace, ext: str, n_tiles: int) -> tuple[int, int]:
+    """(width, height) of a frame or tile: as given, else 640 x 480 (a GIF mosaic ~800 px)."""
+    width, height = args.width_px, args.height_px
+    if width is None:
+        width = 640
+        if ext == "gif" and height is None:
+            columns = args.columns or math.ceil(math.sqrt(n_tiles))
+            if args.layout == "sequence":
+                columns = 1
+            width = min(640, 2 * (_GIF_WIDTH // (2 * max(columns, 1))))
+    if height is None:
+        height = 2 * round(width * 3 / 8)
+    return width, height
+
+
+def _count_items(spec: str) -> int:
+    """Number of modes a selection names, without the table (for the default tile size)."""
+    count = 0
+    for item in str(spec).split(","):
+        lo, sep, hi = item.strip().lower().lstrip("d").partition("-")
+        try:
+            count += int(hi) - int(lo) + 1 if sep else 1
+        except ValueError:
+            count += 1
+    return max(count, 1)
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     from tyremjc.analysis.modal import modal_analysis
@@ -128,44 +185,51 @@ def run(args: argparse.Namespace) -> int:
 
     params = params_from_args(args)
     config = TyreModelConfig(belt=args.belt, m=args.m)
+    if args.columns is not None and args.columns < 1:
+        raise ValueError(f"--columns must be >= 1, got {args.columns}.")
+    out = args.output
+    guess = pathlib.Path(out).suffix.lower().lstrip(".") if out else ""
+    ext_guess = guess if guess in _FORMATS else args.format
+    width, height = _pixel_size(args, ext_guess, _count_items(args.modes))
 
     def name_for(ext: str) -> str:
         return render.mode_name(
             config.belt,
             config.m,
             args.modes,
-            args.width,
-            args.height,
+            width,
+            height,
             ext,
             method=args.method,
             params=params,
         )
 
     path = _output_path(args, name_for)
+    check_output_file(path, "-o", tuple(f".{f}" for f in _FORMATS))
     ext = path.suffix.lower().lstrip(".")
     fps = args.fps if args.fps is not None else (20.0 if ext == "gif" else 30.0)
     animation = render.ModeAnimation(
         amplitude=args.amplitude, period=args.period, duration=args.duration, fps=fps
     )
-    options = render.MODE_OPTIONS.replace(width=args.width, height=args.height)
-    if ext == "mp4" and (args.width % 2 or args.height % 2):
+    options = render.MODE_OPTIONS.replace(width=width, height=height)
+    if ext == "mp4" and (width % 2 or height % 2):
         raise ValueError(
-            f"MP4 needs an even --width and --height, got {args.width}x{args.height}; "
+            f"MP4 needs an even --width-px and --height-px, got {width}x{height}; "
             "use even sizes or a .gif."
         )
-    if args.columns is not None and args.columns < 1:
-        raise ValueError(f"--columns must be >= 1, got {args.columns}.")
 
     try:
         render.check_gl()
     except render.GLUnavailableError as e:
         print(f"tyremjc render-modes: error: {e}", file=sys.stderr)
         return 4
-    model = build_model(params, config)
+    check_modal_size(config.m, config.belt.dofs_per_node, method=args.method)
+    with mujoco_build_errors():
+        model = build_model(params, config)
     result = modal_analysis(model, params, config, method=args.method)
     modes = render.parse_modes(args.modes, result.table)
 
-    progress = "render-modes" if sys.stderr.isatty() else False
+    progress = "render-modes" if progress_from_args(args) else False
     if len(modes) == 1 or args.layout == "sequence":
         frames = np.concatenate(
             [
@@ -211,13 +275,14 @@ def run(args: argparse.Namespace) -> int:
                 "freq_hz": float(result.freq_hz[k]),
                 "n": int(result.table.n[k]),
                 "group": str(result.table.group[k]),
+                "shape": str(result.table.shape_names[k]),
             }
             for k in modes
         ],
         "params": params.to_dict(),
     }
     sidecar = path.with_suffix(".json")
-    sidecar.write_text(json.dumps(info, indent=2) + "\n", encoding="utf-8")
+    write_text(sidecar, json.dumps(info, indent=2) + "\n")
     size_kb = path.stat().st_size / 1024
     print(
         f"wrote {path} ({n_written} frame{'s' * (n_written != 1)}, "

@@ -1,13 +1,25 @@
-"""``tyremjc ring``: the analytical ring's modes (eq. 3) as a table or JSON."""
+"""``tyremjc ring``: the analytical ring's modes (eq. 3) as a table or JSON.
+
+Each mode gets its frequency, its shape amplitudes (radial A, tangential B, normalised so
+that the larger is 1) and a plain name of its shape (:func:`tyremjc.theory.modeid.shape_name`:
+the n = 0 mode of the radial group is the torsion of the belt about the rim, the n = 0
+tangential one the breathing, n = 1 radial the translation, ...).
+"""
 
 from __future__ import annotations
 
 import argparse
 
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import check_finite
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.theory import modeid
 from tyremjc.theory import ring as reference
+
+#: Highest ``--n-max`` accepted: the ring's eq. 3 is a thin-ring model, meaningless long
+#: before, and each n costs two table rows.
+N_MAX_LIMIT = 100_000
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -15,33 +27,67 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "ring",
         help="analytical ring on elastic foundation: frequencies and mode shapes",
-        description="Frequencies and mode shape amplitudes of the analytical ring (eq. 3), "
-        "both groups for n = 0..n_max.",
+        description="Frequencies and mode shape amplitudes (radial A, tangential B) of the "
+        "analytical ring (eq. 3), both groups for n = 0..n_max, with the name of each shape "
+        "(torsion, breathing, translation, bending, extension).",
     )
     add_params_argument(p)
-    p.add_argument("--n-max", type=int, default=10, help="highest modal number (default 10)")
+    p.add_argument(
+        "--n-max",
+        type=int,
+        default=10,
+        help=f"highest modal number (default 10, at most {N_MAX_LIMIT})",
+    )
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(run=run)
 
 
+def check_n_max(n_max: int) -> int:
+    """``--n-max`` within [0, :data:`N_MAX_LIMIT`]; the refusal states the size."""
+    if n_max < 0:
+        raise ValueError(f"n_max must be >= 0 (--n-max), got {n_max}.")
+    if n_max > N_MAX_LIMIT:
+        rows = 2 * (n_max + 1)
+        raise ValueError(
+            f"--n-max {n_max} is above the limit {N_MAX_LIMIT}: {rows:.3g} modes, about "
+            f"{rows * 200 / 1e9:.3g} GB of table; the thin ring of eq. 3 holds only while a "
+            "wavelength is long against the thickness, so ask for fewer."
+        )
+    return n_max
+
+
+def records(modes: reference.RingModes) -> list[dict[str, float | int | str]]:
+    """The ring's JSON records (:meth:`~tyremjc.theory.ring.RingModes.to_records`) + ``shape``."""
+    out = modes.to_records()
+    for rec in out:
+        a2, b2 = rec["radial_amplitude"] ** 2, rec["tangential_amplitude"] ** 2
+        rec["shape"] = modeid.shape_name(rec["n"], rec["group"], a2 / (a2 + b2))
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
+    n_max = check_n_max(args.n_max)
     params = params_from_args(args)
-    modes = reference.ring_modes(params, args.n_max)
+    modes = reference.ring_modes(params, n_max)
+    rows = records(modes)
+    check_finite(rows, "modes")
     if args.json:
-        print_json({"params": params.to_dict(), "modes": modes.to_records()})
+        print_json({"params": params.to_dict(), "modes": rows})
         return 0
     print("Analytical ring on elastic foundation (eq. 3)")
+    print("A: radial amplitude, B: tangential amplitude (the larger of the two is 1)")
     print(
-        f"{'n':>4} {'radial [Hz]':>12} {'A':>8} {'B':>8}   {'tangential [Hz]':>15} {'A':>8} "
-        f"{'B':>8}"
+        f"{'n':>4} {'radial [Hz]':>12} {'A':>7} {'B':>7}  {'shape':<11}  "
+        f"{'tangential [Hz]':>15} {'A':>7} {'B':>7}  shape"
     )
-    for i, n in enumerate(modes.n):
-        f = modes.freq_hz[i]
-        a = modes.radial_amplitude[i]
-        b = modes.tangential_amplitude[i]
+    by_key = {(r["n"], r["group"]): r for r in rows}
+    for n in modes.n:
+        rad, tan = by_key[(int(n), "radial")], by_key[(int(n), "tangential")]
         print(
-            f"{n:>4} {f[0]:>12.2f} {a[0]:>8.3f} {b[0]:>8.3f}   {f[1]:>15.2f} {a[1]:>8.3f} "
-            f"{b[1]:>8.3f}"
+            f"{n:>4} {rad['freq_hz']:>12.2f} {rad['radial_amplitude']:>7.3f} "
+            f"{rad['tangential_amplitude']:>7.3f}  {rad['shape']:<11}  "
+            f"{tan['freq_hz']:>15.2f} {tan['radial_amplitude']:>7.3f} "
+            f"{tan['tangential_amplitude']:>7.3f}  {tan['shape']}"
         )
     return 0

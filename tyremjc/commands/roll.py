@@ -5,13 +5,12 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import os
 import pathlib
 import sys
-import tempfile
 
 import numpy as np
 
+from tyremjc._atomic import atomic_path
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import add_rig_arguments
@@ -80,14 +79,8 @@ def write_outputs(result: rolling.RollResult, out: pathlib.Path, stem: str) -> l
     written = []
 
     def atomic(name: str, write) -> None:
-        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".tmp")
-        os.close(fd)
-        try:
-            write(tmp)
-            os.replace(tmp, out / name)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        with atomic_path(out / name) as tmp:
+            write(str(tmp))
         written.append(str(out / name))
 
     def csv_file(path: str) -> None:

@@ -30,12 +30,14 @@ import mujoco
 import numpy as np
 
 from tyremjc import _naming as names
+from tyremjc._atomic import atomic_path
 from tyremjc._checks import check_non_negative
 from tyremjc._checks import check_positive
 from tyremjc.analysis.formulation_modes import sms_inertia as formulation_sms_inertia
 from tyremjc.build.config import RimMount
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.mjcf_io import config_to_dict
+from tyremjc.build.tyre import timestep as tyre_timestep
 from tyremjc.errors import SimulationDivergedError
 from tyremjc.params import TyreParams
 from tyremjc.sim import stepping
@@ -51,6 +53,8 @@ __all__ = [
     "DropResult",
     "drop_model",
     "drop_test",
+    "section_height",
+    "work_estimate",
 ]
 
 #: The tyre of the default drop: beam+string m = 64 on a free 10 kg rim, tread contact,
@@ -122,6 +126,13 @@ class DropOptions:
             object.__setattr__(
                 self, "qpos_interval", check_positive("qpos_interval", self.qpos_interval)
             )
+        # A sample interval longer than the run records the release state only: a 0 N peak
+        # force and no impact, silently.
+        if self.record_interval > self.duration:
+            raise ValueError(
+                f"record_interval ({self.record_interval:g} s) must not exceed duration "
+                f"({self.duration:g} s): the drop would be recorded at its start only."
+            )
 
     @property
     def mount(self) -> RimMount:
@@ -150,6 +161,68 @@ class DropOptions:
 def drop_model(params: TyreParams, options: DropOptions) -> mujoco.MjModel:
     """The model a drop test simulates (e.g. to render its recorded ``qpos``)."""
     return build_contact_model(params, options.model_config(params))
+
+
+# Above this m the automatic timestep's Bloch spectrum of the formulation alone takes
+# seconds (6 s at m = 65536 for sms); the estimate then uses the exact formulation's
+# closed-form step, which is shorter: the estimate errs long.
+_ESTIMATE_SPECTRUM_MAX_M = 4096
+
+
+def work_estimate(params: TyreParams, options: DropOptions) -> stepping.WorkEstimate:
+    """The drop's size before it is built: steps = duration / timestep, and its wall time.
+
+    Cheap (no model is compiled); see :func:`tyremjc.sim.stepping.estimate_work`.
+    """
+    config = options.model_config(params)
+    if config.timestep is not None:
+        dt = config.timestep
+    elif config.m <= _ESTIMATE_SPECTRUM_MAX_M:
+        dt = tyre_timestep(params, config)
+    else:
+        dt = tyre_timestep(params, config.replace(formulation="exact"))
+    return stepping.estimate_work(options.duration, dt, config.m)
+
+
+def section_height(params: TyreParams, options: DropOptions) -> float:
+    """Belt-to-rim distance R - rim radius [m] (R itself if the rim is not inside the belt).
+
+    A deflection beyond it would put the belt through the rim: no physical result.
+    """
+    gap = params.radius - options.tyre.rim_params.radius
+    return gap if gap > 0 else params.radius
+
+
+def _check_physical(result: DropResult) -> None:
+    """Raises SimulationDivergedError for a result that cannot be physical.
+
+    Non-finite series, or a deflection (maximum or static) beyond the section height: the
+    belt would have passed through the rim, and the linear belt model is meaningless long
+    before that.
+    """
+    for name, values in result.series().items():
+        if not np.all(np.isfinite(values)):
+            raise SimulationDivergedError(
+                f"drop test: the recorded {name} is not finite; the simulation diverged "
+                f"(timestep {result.timestep:.3g} s)."
+            )
+    limit = section_height(result.params, result.options)
+    worst = max(result.max_deflection, result.static_deflection)
+    if worst > limit:
+        raise _implausible(worst, limit, result.static_load)
+
+
+def _implausible(
+    deflection: float, limit: float, load: float, at: float | None = None
+) -> SimulationDivergedError:
+    when = "" if at is None else f" at t = {at:.4g} s"
+    return SimulationDivergedError(
+        f"drop test: the deflection reached {deflection:.4g} m{when}, beyond the section "
+        f"height R - rim radius = {limit:.4g} m: the belt would pass through the rim, so "
+        f"the result is not physical. The load ({load:.4g} N: rim weight + axle load, "
+        "--load-n) or the drop height (--height) is far beyond what this tyre carries; "
+        "lower them, or stiffen the tyre (pressure, radial_stiffness)."
+    )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -286,9 +359,16 @@ class DropResult:
         return {name: np.asarray(getattr(self, name)) for name in _SERIES}
 
     def save_npz(self, path: str | os.PathLike[str]) -> None:
-        """Writes the time series, footprint, qpos frames and summary to an ``.npz`` file."""
+        """Writes the time series, footprint, qpos frames and summary to an ``.npz`` file.
+
+        Atomically (:mod:`tyremjc._atomic`): an interrupted write leaves no partial file.
+        """
+        with atomic_path(path) as tmp, open(tmp, "wb") as f:
+            self._save_npz(f)
+
+    def _save_npz(self, f: object) -> None:
         np.savez_compressed(
-            path,
+            f,
             **self.series(),
             deflection=self.deflection,
             footprint=self.footprint,
@@ -301,7 +381,7 @@ class DropResult:
         )
 
     def save_csv(self, path: str | os.PathLike[str]) -> None:
-        """Writes the time series as CSV, one row per sample, units in the header."""
+        """Writes the time series as CSV, one row per sample, units in the header (atomically)."""
         units = {
             "time": "s",
             "rim_height": "m",
@@ -314,7 +394,7 @@ class DropResult:
             "potential_energy": "J",
         }
         cols = self.series()
-        with open(path, "w", newline="", encoding="utf-8") as f:
+        with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as f:
             writer = csv.writer(f)
             writer.writerow([f"{name}_{units[name]}".replace("/", "_per_") for name in cols])
             for row in zip(*cols.values(), strict=True):
@@ -368,7 +448,8 @@ def drop_test(
 
     Raises:
         SimulationDivergedError: If the simulation goes unstable; the message names the
-            time and the options to change.
+            time and the options to change. Also for a result that cannot be physical:
+            non-finite, or a deflection beyond the section height (:func:`section_height`).
         ValueError: For invalid options.
     """
     params = params or TyreParams()
@@ -384,6 +465,18 @@ def drop_test(
     lookup = ContactLookup(model, m)
     dofs = translational_dofs(model, m, options.mount)
     rest = _RestDetector(dofs, lookup, options.velocity_tol, options.settle_window)
+    # Stop at once when the deflection passes the section height (not physical, see
+    # _check_physical) instead of simulating the rest of the duration.
+    limit = section_height(params, options)
+    unloaded = params.radius + tyre.tread.radius
+    static_load = tyre.rim_params.mass * tyre.gravity + options.axle_load
+
+    def stop(model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        deflection = unloaded - float(data.xpos[rim, 2])
+        if deflection > limit:
+            raise _implausible(deflection, limit, static_load, at=float(data.time))
+        return rest(model, data)
+
     dt = float(model.opt.timestep)
     record_every = max(1, round(options.record_interval / dt))
     qpos_every = (
@@ -429,31 +522,30 @@ def drop_test(
 
     label = progress if isinstance(progress, str) else "drop test"
     start = time.perf_counter()
-    try:
-        run = stepping.run(
-            model,
-            data,
-            options.duration,
-            force=force if qpos_every is not None else None,
-            record=record,
-            record_every=record_every,
-            stop=rest,
-            # Divergence and rest checks about every simulated millisecond.
-            check_every=max(1, min(200, round(1e-3 / dt))),
-            progress=label if progress else False,
-            what="drop test",
-            lagged=True,
-        )
-    except SimulationDivergedError as e:
-        raise SimulationDivergedError(
-            f"{e} To try: a smaller timestep (now {dt:.3g} s; --timestep on the command "
-            f"line, DropOptions.tyre.timestep in Python; None picks the formulation's "
-            f"automatic one), the formulation (now {str(tyre.formulation)!r}; 'exact' is the "
-            f"reference), less damping (beta = {tyre.damping:g} s, explicit: it lowers the "
-            f"stable timestep), the sidewall damping ({tyre.sidewall_damping:g} N s/m^2), "
-            f"or a slower tread contact (timeconst {tyre.tread.timeconst:g} s, >= 2 "
-            f"timesteps)."
-        ) from e
+    run = stepping.run(
+        model,
+        data,
+        options.duration,
+        force=force if qpos_every is not None else None,
+        record=record,
+        record_every=record_every,
+        stop=stop,
+        # Divergence and rest checks about every simulated millisecond.
+        check_every=max(1, min(200, round(1e-3 / dt))),
+        progress=label if progress else False,
+        what="drop test",
+        lagged=True,
+        advice=(
+            f"try a smaller timestep (now {dt:.3g} s; --timestep on the command line, "
+            "DropOptions.tyre.timestep in Python; None picks the formulation's automatic "
+            f"one), the formulation (now {str(tyre.formulation)!r}, --formulation; "
+            f"'exact' is the reference), less damping (beta = {tyre.damping:g} s, "
+            "--damping; explicit: it lowers the stable timestep), the sidewall damping "
+            f"({tyre.sidewall_damping:g} N s/m^2, --sidewall-damping), or a slower tread "
+            f"contact (timeconst {tyre.tread.timeconst:g} s, TreadParams.timeconst, >= 2 "
+            "timesteps)"
+        ),
+    )
     wall = time.perf_counter() - start
 
     mujoco.mj_forward(model, data)
@@ -472,7 +564,7 @@ def drop_test(
     if qpos_every is not None:
         qpos_frames.append(data.qpos.copy())
         qpos_times.append(end_time)
-    return DropResult(
+    result = DropResult(
         options=options,
         params=params,
         time=t,
@@ -502,3 +594,5 @@ def drop_test(
         qpos=np.array(qpos_frames).reshape(len(qpos_frames), model.nq),
         model=model,
     )
+    _check_physical(result)
+    return result

@@ -30,15 +30,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 
 import mujoco
 import numpy as np
 
 from tyremjc import _naming as names
+from tyremjc._atomic import write_text
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tyre import belt_dof_indices
 from tyremjc.build.tyre import build_spec
+from tyremjc.build.tyre import timestep as tyre_timestep
 from tyremjc.errors import EquilibriumNotReachedError
 from tyremjc.params import TyreParams
 from tyremjc.sim import stepping
@@ -52,6 +55,9 @@ __all__ = [
     "inflate",
     "inflated_model",
     "pressure_sweep",
+    "save_result",
+    "sidewall_force_history",
+    "work_estimate",
 ]
 
 
@@ -115,6 +121,8 @@ class InflationResult:
         max_speed: Largest belt joint speed over time, shape (n,) [m/s].
         fit_coefficients: Polynomial coefficients (lowest first) of n_s F against the
             displacement u = L - L0 [N/m, N/m^2, ...].
+        kinetic_energy: Kinetic energy of the belt over time, shape (n,) [J] (None for
+            results made without it).
     """
 
     pressure_pa: float
@@ -132,6 +140,7 @@ class InflationResult:
     mean_deflection: np.ndarray
     max_speed: np.ndarray
     fit_coefficients: np.ndarray
+    kinetic_energy: np.ndarray | None = None
 
     def to_dict(self) -> dict[str, float | int]:
         """The scalar results as JSON-ready values (the ``tyremjc inflate --json`` keys)."""
@@ -271,10 +280,15 @@ def _inflate(params, pressure, options, *, progress, qpos_every):
         settled["time"] = float(data.time)
         return True
 
+    mv = np.zeros(model.nv)
+
     def record(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, np.ndarray | float]:
+        # Kinetic energy 1/2 v^T M v, M of the last step (constant: the rim is fixed).
+        mujoco.mj_mulM(model, data, mv, data.qvel)
         out = {
             "mean_deflection": float(np.mean(data.qpos[radial])),
             "max_speed": float(np.max(np.abs(data.qvel[dofs]))),
+            "kinetic_energy": 0.5 * float(np.dot(data.qvel, mv)),
         }
         if qpos_every:
             out["qpos"] = data.qpos.copy()
@@ -330,9 +344,45 @@ def _inflate(params, pressure, options, *, progress, qpos_every):
         mean_deflection=run.records["mean_deflection"],
         max_speed=run.records["max_speed"],
         fit_coefficients=np.asarray(fit.coef, dtype=float),
+        kinetic_energy=run.records["kinetic_energy"],
     )
     series = (run.time, run.records.get("qpos"))
     return result, model, series
+
+
+def work_estimate(
+    params: TyreParams, pressure: float, options: InflationOptions | None = None
+) -> stepping.WorkEstimate:
+    """The inflation's size before it is built: steps = max_time / timestep, and wall time.
+
+    Cheap (no model is compiled); see :func:`tyremjc.sim.stepping.estimate_work`.
+    """
+    options = options or InflationOptions()
+    tyre, config = _inflation_setup(params, _check_pressure(pressure), options)
+    return stepping.estimate_work(options.max_time, tyre_timestep(tyre, config), options.m)
+
+
+def sidewall_force_history(
+    result: InflationResult, options: InflationOptions | None = None
+) -> np.ndarray:
+    """Inward sidewall force per length n_s F(L0 + mean deflection) over time [N/m]."""
+    geometry = (options or InflationOptions()).geometry
+    distance = geometry.deflated_distance + np.asarray(result.mean_deflection)
+    return np.asarray(sidewall.sidewall_force(geometry, distance, result.pressure_pa), dtype=float)
+
+
+def save_result(result: InflationResult, path: str | os.PathLike[str]) -> None:
+    """Writes the settling history as CSV (time, deflection, speed, kinetic energy), atomically."""
+    columns = {
+        "time_s": result.time,
+        "mean_deflection_m": result.mean_deflection,
+        "max_speed_m_per_s": result.max_speed,
+    }
+    if result.kinetic_energy is not None:
+        columns["kinetic_energy_J"] = result.kinetic_energy
+    lines = [",".join(columns)]
+    lines += [",".join(repr(float(v)) for v in row) for row in zip(*columns.values(), strict=True)]
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def inflated_model(

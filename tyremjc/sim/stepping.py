@@ -17,6 +17,7 @@ behind and records it under the time before the step.
 from __future__ import annotations
 
 import dataclasses
+import math
 import sys
 from collections.abc import Callable
 
@@ -25,12 +26,122 @@ import numpy as np
 
 from tyremjc.errors import SimulationDivergedError
 
-__all__ = ["RunResult", "check_state", "run", "warning_counts"]
+__all__ = [
+    "MAX_STEPS",
+    "MAX_WALL_S",
+    "NODE_STEPS_PER_S",
+    "RunResult",
+    "WorkEstimate",
+    "check_state",
+    "check_work",
+    "estimate_work",
+    "run",
+    "warning_counts",
+]
 
 _ADVICE = (
-    "try a smaller timestep (TyreModelConfig.timestep), more damping "
-    "(damping, sidewall_damping), or a softer contact (TreadParams.timeconst)"
+    "try a smaller timestep (--timestep on the command line, TyreModelConfig.timestep in "
+    "Python), more damping (--damping / --sidewall-damping; TyreModelConfig.damping, "
+    "sidewall_damping), or a softer contact (TreadParams.timeconst)"
 )
+
+#: Work limits of :func:`check_work`: a run of more steps, or an estimated wall time above
+#: :data:`MAX_WALL_S`, is refused up front unless forced.
+MAX_STEPS = 20_000_000
+MAX_WALL_S = 1800.0
+#: Belt node-steps per wall-clock second: steps x m / wall time, measured on one core for
+#: the drop at m = 16..256 (3.3e5 for sms, 7.6e5 for exact at m = 64); the lower end, so
+#: that the estimate errs long.
+NODE_STEPS_PER_S = 3.0e5
+
+
+@dataclasses.dataclass(frozen=True)
+class WorkEstimate:
+    """How much work a simulation is, before it starts.
+
+    Attributes:
+        duration: Simulated time [s].
+        timestep: Timestep [s].
+        m: Belt elements [-].
+        steps: Steps, ceil(duration / timestep) [-].
+        wall_s: Estimated wall time, steps m / :data:`NODE_STEPS_PER_S` [s].
+    """
+
+    duration: float
+    timestep: float
+    m: int
+    steps: float
+    wall_s: float
+
+    def describe(self) -> str:
+        """``"5.3e+07 steps, about 2.6 h of wall time"``."""
+        return f"{self.steps:.3g} steps, about {_duration_text(self.wall_s)} of wall time"
+
+
+def _duration_text(seconds: float) -> str:
+    if not math.isfinite(seconds):
+        return "forever"
+    if seconds < 120:
+        return f"{seconds:.0f} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.0f} min"
+    if seconds < 2 * 86400:
+        return f"{seconds / 3600:.1f} h"
+    return f"{seconds / 86400:.3g} days"
+
+
+def estimate_work(duration: float, timestep: float, m: int) -> WorkEstimate:
+    """The :class:`WorkEstimate` of simulating ``duration`` at ``timestep`` with m elements."""
+    steps = float(math.ceil(duration / timestep)) if timestep > 0 else math.inf
+    return WorkEstimate(
+        duration=float(duration),
+        timestep=float(timestep),
+        m=int(m),
+        steps=steps,
+        wall_s=steps * max(int(m), 1) / NODE_STEPS_PER_S,
+    )
+
+
+def check_work(
+    work: WorkEstimate,
+    *,
+    force: bool = False,
+    what: str = "simulation",
+    advice: str = "a shorter duration, a larger timestep or a smaller m",
+) -> WorkEstimate:
+    """Refuses, up front, a run above :data:`MAX_STEPS` steps or :data:`MAX_WALL_S`.
+
+    Args:
+        work: The estimate (:func:`estimate_work`).
+        force: Lift the limit (``--force``).
+        what: The run, for the message.
+        advice: What to change, for the message.
+
+    Returns:
+        The estimate.
+
+    Raises:
+        ValueError: Above a limit and not forced; the message gives the estimate.
+    """
+    if not force and (work.steps > MAX_STEPS or work.wall_s > MAX_WALL_S):
+        raise ValueError(
+            f"{what} refused: {work.duration:g} s at a timestep of {work.timestep:.3g} s with "
+            f"m = {work.m} is {work.describe()} (limits {MAX_STEPS:.0e} steps, "
+            f"{MAX_WALL_S / 60:.0f} min); use {advice}, or --force to run it anyway."
+        )
+    return work
+
+
+def _capture_mujoco_warnings(messages: list[str]) -> Callable[[str], None] | None:
+    """Collects MuJoCo's warning texts instead of letting it write ``MUJOCO_LOG.TXT``.
+
+    The warnings still count in ``data.warning`` (what :func:`check_state` reads); their
+    texts go into the divergence error. Returns the previous handler, for
+    ``mujoco.set_mju_user_warning`` to restore.
+    """
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(messages.append)
+    return previous
 
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:
@@ -41,7 +152,13 @@ def warning_counts(data: mujoco.MjData) -> np.ndarray:
 
 
 def check_state(
-    model: mujoco.MjModel, data: mujoco.MjData, before: np.ndarray, *, what: str = "simulation"
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    before: np.ndarray,
+    *,
+    what: str = "simulation",
+    advice: str | None = None,
+    messages: list[str] | None = None,
 ) -> None:
     """Raises :class:`SimulationDivergedError` if the state is not finite or MuJoCo warned.
 
@@ -50,6 +167,8 @@ def check_state(
         data: The data after stepping.
         before: :func:`warning_counts` before stepping.
         what: Name of the simulation, for the message.
+        advice: What to try, for the message (default: timestep, damping, contact).
+        messages: MuJoCo's warning texts so far; the first is quoted.
     """
     new = warning_counts(data) - before
     finite = (
@@ -61,10 +180,11 @@ def check_state(
         return
     names = [mujoco.mjtWarning(i).name for i in np.flatnonzero(new > 0)]
     reason = "non-finite state" if not finite else "MuJoCo warnings"
+    quoted = f' MuJoCo: "{messages[0].strip()}"' if messages else ""
     raise SimulationDivergedError(
         f"{what} diverged at t = {data.time:.6g} s ({reason}"
         + (f": {', '.join(names)}" if names else "")
-        + f", timestep {model.opt.timestep:.3g} s); {_ADVICE}."
+        + f", timestep {model.opt.timestep:.3g} s); {advice or _ADVICE}.{quoted}"
     )
 
 
@@ -98,6 +218,7 @@ def run(
     progress: bool | str = False,
     what: str = "simulation",
     lagged: bool = False,
+    advice: str | None = None,
 ) -> RunResult:
     """Steps the simulation for ``duration`` seconds of simulated time.
 
@@ -129,6 +250,8 @@ def run(
             ``mj_forward`` (the applied forces of the last step) and recorded too, so both
             modes record the same times. Not with the RK4 integrator, whose step leaves
             its last stage behind.
+        advice: What to try if it diverges, for the message (default: the timestep,
+            damping and contact, by their command-line flags and config fields).
 
     Returns:
         The recorded time series.
@@ -180,6 +303,8 @@ def run(
         _record(float(data.time))
     stopped = False
     step = 0
+    messages: list[str] = []
+    previous_handler = _capture_mujoco_warnings(messages)
     try:
         while step < n_steps:
             if force is not None:
@@ -194,7 +319,7 @@ def run(
                 elif step % record_every == 0:
                     _record(float(data.time))
             if step % check_every == 0 or step == n_steps:
-                check_state(model, data, before, what=what)
+                check_state(model, data, before, what=what, advice=advice, messages=messages)
                 if bar is not None:
                     bar.update(check_every if step % check_every == 0 else step % check_every)
                 if stop is not None and stop(model, data):
@@ -203,8 +328,9 @@ def run(
         if lagged and record is not None and step % record_every == 0:
             mujoco.mj_forward(model, data)  # no step follows to leave this state behind
             _record(float(data.time))
-        check_state(model, data, before, what=what)
+        check_state(model, data, before, what=what, advice=advice, messages=messages)
     finally:
+        mujoco.set_mju_user_warning(previous_handler)
         model.opt.disableflags = saved_flags
         if bar is not None:
             bar.close()

@@ -56,15 +56,81 @@ from tyremjc.theory import ring as reference
 __all__ = [
     "DEFAULT_CLUSTER_RTOL",
     "GROUP_NAMES",
+    "SHAPE_NAMES",
     "Grouping",
     "ModeTable",
     "harmonic_power",
     "identify_modes",
     "multiplicity",
     "node_shift_matrix",
+    "ring_pairing",
+    "shape_name",
 ]
 
 GROUP_NAMES = ("radial", "tangential", "rotation")
+
+#: What each mode looks like, by :func:`shape_name`.
+SHAPE_NAMES = ("torsion", "breathing", "translation", "bending", "extension", "rotation")
+
+
+def shape_name(n: int, group: str, radial_fraction: float) -> str:
+    """A plain name of a mode's shape.
+
+    ``torsion``: n = 0 and mostly tangential, the belt turning about the rim (the lowest
+    mode of the radial group for tyre-like parameters: the group is named by the ring's
+    lower root, not by the motion). ``breathing``: n = 0, mostly radial, the belt growing
+    and shrinking. ``translation``: n = 1 of the radial group, the belt moving sideways as
+    a whole against the rim. ``bending``: the radial group above n = 1 (n lobes).
+    ``extension``: the tangential group above n = 0 (the belt stretching along itself).
+    ``rotation``: the section-rotation group of beams (no ring counterpart).
+
+    Args:
+        n: Modal number [-].
+        group: 'radial', 'tangential' or 'rotation'.
+        radial_fraction: Radial share of the shape [-] (decides n = 0).
+
+    Returns:
+        One of :data:`SHAPE_NAMES`.
+    """
+    if group == "rotation":
+        return "rotation"
+    if n == 0:
+        return "breathing" if radial_fraction >= 0.5 else "torsion"
+    if group == "radial":
+        return "translation" if n == 1 else "bending"
+    return "extension"
+
+
+def ring_pairing(params: TyreParams, n_max: int) -> np.ndarray:
+    """Ring frequencies (eq. 3) to pair modes with, NaN where the ring is unstable.
+
+    :func:`tyremjc.theory.ring.ring_modes` refuses a parameter set whose ring has a
+    negative mu w^2 at some n (a weak foundation under pressure: eq. 3's -2N/R coupling
+    softens n = 1). The discretised belt may still be stable there, so its modes are
+    identified all the same; only the pairing with the unstable ring modes is dropped.
+
+    Args:
+        params: Tyre parameters.
+        n_max: Highest modal number [-].
+
+    Returns:
+        Frequencies [Hz], shape (n_max + 1, 2) (radial, tangential group), NaN where the
+        ring has no stable mode.
+    """
+    try:
+        return reference.ring_modes(params, n_max).freq_hz
+    except ValueError:
+        pass
+    # Per n: x = mu w^2 are the eigenvalues of -[[C1, C2], [C2, C4]] (eq. 3), ascending.
+    n = np.arange(n_max + 1)
+    c1, c2, c4 = reference.ring_coefficients(params, n)
+    mats = -np.stack([np.stack([c1, c2], axis=-1), np.stack([c2, c4], axis=-1)], axis=-2)
+    x = np.linalg.eigvalsh(mats)
+    scale = np.abs(x).max(axis=1, keepdims=True)
+    stable = np.all(x >= -1e-12 * scale, axis=1, keepdims=True)
+    omega = np.sqrt(np.clip(x, 0.0, None) / params.mass_per_length)
+    return np.where(stable, omega / (2.0 * np.pi), np.nan)
+
 
 # Relative frequency gap below which consecutive modes are treated as one cluster and
 # de-mixed. Exact pairs of a symmetric assembly agree to ~1e-13; genuinely different
@@ -319,7 +385,8 @@ class ModeTable:
         radial_fraction: sum(u_r^2) / (sum(u_r^2) + sum(u_theta^2)) of each mode, shape
             (n_modes,) [-].
         ring_freq_hz: Frequency of the analytical ring mode of the same n and group, NaN
-            for the rotation group or when no parameters were given, shape (n_modes,) [Hz].
+            for the rotation group, when no parameters were given, or where the ring is
+            unstable (:func:`ring_pairing`), shape (n_modes,) [Hz].
         purity: Share of the shape's DFT energy in its modal number n (1 for a pure
             harmonic), shape (n_modes,) [-].
         shapes: The mode shapes used (pure-harmonic within clusters of near-equal
@@ -398,6 +465,30 @@ class ModeTable:
         sel = self.group == group
         ns, first = np.unique(self.n[sel], return_index=True)
         return ns, self.freq_hz[sel][first]
+
+    @property
+    def shape_names(self) -> np.ndarray:
+        """Plain name of each mode's shape (:func:`shape_name`), shape (n_modes,)."""
+        return np.array(
+            [
+                shape_name(int(n), str(g), float(r))
+                for n, g, r in zip(self.n, self.group, self.radial_fraction, strict=True)
+            ],
+            dtype=object,
+        )
+
+    def distinct(self) -> np.ndarray:
+        """Indices of one mode per (n, group), the lower of each repeated pair, ascending.
+
+        For listing and rendering each double mode (eq. 8) once.
+        """
+        seen: set[tuple[int, str]] = set()
+        keep = []
+        for i, (n, g) in enumerate(zip(self.n, self.group, strict=True)):
+            if (int(n), str(g)) not in seen:
+                seen.add((int(n), str(g)))
+                keep.append(i)
+        return np.array(keep, dtype=int)
 
     def to_records(self) -> list[dict[str, float | int | str | None]]:
         """One JSON-ready dict per mode, ascending in frequency.
@@ -513,7 +604,7 @@ def identify_modes(
 
     ring_freq = np.full(n.size, np.nan)
     if params is not None:
-        ring = reference.ring_modes(params, m // 2).freq_hz
+        ring = ring_pairing(params, m // 2)
         has_ring = group_index < 2
         ring_freq[has_ring] = ring[n[has_ring], group_index[has_ring]]
 

@@ -132,9 +132,14 @@ class ModeAnimation:
 
 
 def mode_label(result: ModalResult, k: int) -> tuple[str, str]:
-    """Short labels of mode k (0-based): ("n=2 radial", "111.6 Hz")."""
+    """Short labels of mode k (0-based): ("n=2 radial, bending", "111.6 Hz").
+
+    The shape name (:func:`tyremjc.theory.modeid.shape_name`) says what the group name
+    does not: the n = 0 mode of the radial group is the torsion about the rim.
+    """
     table = result.table
-    return f"n={int(table.n[k])} {table.group[k]}", f"{float(result.freq_hz[k]):.1f} Hz"
+    what = f"n={int(table.n[k])} {table.group[k]}, {table.shape_names[k]}"
+    return what, f"{float(result.freq_hz[k]):.1f} Hz"
 
 
 def _caption(belt: _Belt, anim: ModeAnimation) -> list[str]:

@@ -94,6 +94,9 @@ class RenderOptions:
         elevation: Free camera elevation, 0 for a pure side view along +y [deg].
         track: Free camera: what it follows (:class:`Track`).
         hidden_groups: Geom groups not drawn (the rim is group 1, the tread group 2) [-].
+        lookat: Free camera: a fixed world point to look at (x, y, z) [m], overriding
+            ``track`` (e.g. the contact of a drop, seen from a camera fixed to the ground);
+            None follows ``track``.
     """
 
     width: int = 640
@@ -112,6 +115,7 @@ class RenderOptions:
     elevation: float = 0.0
     track: Track = Track.RIM
     hidden_groups: tuple[int, ...] = ()
+    lookat: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         """Validates the options."""
@@ -128,6 +132,11 @@ class RenderOptions:
             raise ValueError(f"margin must be in (0, inf), got {self.margin!r}.")
         if not -90 < self.elevation < 90:
             raise ValueError(f"elevation must be in (-90, 90) [deg], got {self.elevation!r}.")
+        if self.lookat is not None:
+            point = tuple(float(v) for v in self.lookat)
+            if len(point) != 3 or not all(math.isfinite(v) for v in point):
+                raise ValueError(f"lookat must be 3 finite numbers [m], got {self.lookat!r}.")
+            object.__setattr__(self, "lookat", point)
         if any(not 0 <= g < mujoco.mjNGROUP for g in self.hidden_groups):
             raise ValueError(
                 f"hidden_groups must be in [0, {mujoco.mjNGROUP}), got {self.hidden_groups}."
@@ -165,6 +174,13 @@ def check_gl() -> str:
         GLUnavailableError: If no context can be made; the message names ``MUJOCO_GL`` and
             what to install or try.
     """
+    import tyremjc
+
+    if tyremjc.INVALID_MUJOCO_GL is not None:
+        raise GLUnavailableError(
+            f"MUJOCO_GL={tyremjc.INVALID_MUJOCO_GL!r} is not a back-end MuJoCo knows, so "
+            "rendering is off; set MUJOCO_GL=egl (head-less, the default), osmesa or glfw."
+        )
     backend = gl_backend()
     try:
         model = mujoco.MjModel.from_xml_string(
@@ -338,6 +354,10 @@ class TyreRenderer:
         """The camera for the current state (a model camera name, or a tracking free camera)."""
         if self.options.camera is not None:
             return self.options.camera
+        if self.options.lookat is not None:
+            return _free_camera(
+                self.model, self.belt.outer_radius, self.options.lookat, self.options
+            )
         rim = np.array(data.xpos[self.belt.rim_id])
         if self._anchor is None:
             self._anchor = rim

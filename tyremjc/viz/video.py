@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import numpy.typing as npt
 
+from tyremjc._atomic import atomic_path
 from tyremjc.params import TyreParams
 
 if TYPE_CHECKING:
@@ -46,9 +47,11 @@ def parse_modes(spec: str, table: ModeTable) -> list[int]:
     """Parses a mode selection into 0-based indices in frequency order.
 
     Items, separated by commas: ``k`` (1-based index in frequency order), ``a-b`` (an
-    inclusive range of them), or ``n<N><g>`` for the first (lowest) mode of modal number
-    N and group g: ``r`` radial, ``t`` tangential, ``rot`` rotation (or the full group
-    name), e.g. ``"1-6"``, ``"2,3,7"``, ``"n2r,n3r,n0t"``. Duplicates are dropped.
+    inclusive range of them), ``d<k>`` or ``d<a>-<b>`` (the same among the distinct modes,
+    each repeated pair once: :meth:`~tyremjc.theory.modeid.ModeTable.distinct`), or
+    ``n<N><g>`` for the first (lowest) mode of modal number N and group g: ``r`` radial,
+    ``t`` tangential, ``rot`` rotation (or the full group name), e.g. ``"1-6"``,
+    ``"d1-6"``, ``"2,3,7"``, ``"n2r,n3r,n0t"``. Duplicates are dropped.
 
     Args:
         spec: The selection.
@@ -84,18 +87,23 @@ def parse_modes(spec: str, table: ModeTable) -> list[int]:
                 )
             picked = [int(hits[0])]
         else:
-            lo, sep, hi = item.partition("-")
+            distinct = item.startswith("d")
+            pool = table.distinct() if distinct else np.arange(n_modes)
+            lo, sep, hi = item[1:].partition("-") if distinct else item.partition("-")
             try:
                 a, b = int(lo), int(hi if sep else lo)
             except ValueError:
                 raise ValueError(
-                    f"mode item {item!r}: expected k, a-b (1-based, by frequency) or n<N><group>."
+                    f"mode item {item!r}: expected k, a-b (1-based, by frequency), d<k>, "
+                    "d<a>-<b> (among the distinct modes) or n<N><group>."
                 ) from None
-            if not 1 <= a <= b <= n_modes:
+            if not 1 <= a <= b <= len(pool):
+                what = "distinct modes, " if distinct else ""
                 raise ValueError(
-                    f"mode item {item!r}: indices must satisfy 1 <= a <= b <= {n_modes}."
+                    f"mode item {item!r}: indices must satisfy 1 <= a <= b <= {len(pool)} "
+                    f"({what}by frequency)."
                 )
-            picked = list(range(a - 1, b))
+            picked = [int(k) for k in pool[a - 1 : b]]
         out.extend(k for k in picked if k not in out)
     return out
 
@@ -199,7 +207,8 @@ def write_video(path: str | os.PathLike, frames: npt.ArrayLike, fps: float) -> p
     GIF frame delays are whole centiseconds, so a GIF plays at 100 / round(100 / fps) fps.
 
     Args:
-        path: Output file; its folder is created.
+        path: Output file; its folder is created. Written atomically (a temporary file in
+            the same folder, renamed when complete).
         frames: Frames, shape (n, height, width, 3), uint8 RGB; MP4 needs even sizes.
         fps: Frame rate [1/s].
 
@@ -223,12 +232,21 @@ def write_video(path: str | os.PathLike, frames: npt.ArrayLike, fps: float) -> p
         raise ValueError(
             f"MP4 (H.264, yuv420p) needs an even width and height, got {w}x{h}; use .gif."
         )
-    path.parent.mkdir(parents=True, exist_ok=True)
     media = _mediapy()
-    if suffix == ".gif":
-        media.write_video(path, arr, fps=fps, codec="gif")
-    else:
-        media.write_video(path, arr, fps=fps, codec="h264", encoded_format="yuv420p")
+    # Written under a temporary name and renamed when ffmpeg has finished: an interrupted
+    # or failed write (Ctrl-C, a full disk) leaves no truncated video that looks complete.
+    with atomic_path(path) as tmp:
+        try:
+            if suffix == ".gif":
+                media.write_video(tmp, arr, fps=fps, codec="gif")
+            else:
+                media.write_video(tmp, arr, fps=fps, codec="h264", encoded_format="yuv420p")
+        except (RuntimeError, BrokenPipeError) as e:
+            # Ctrl-C reaches ffmpeg too (same process group): mediapy then reports the
+            # dead encoder as a RuntimeError or a broken pipe; it is the interrupt.
+            if isinstance(e.__context__, KeyboardInterrupt):
+                raise KeyboardInterrupt from None
+            raise OSError(f"ffmpeg could not write {str(path)!r}: {e}") from None
     return path
 
 
@@ -236,8 +254,9 @@ def write_image(path: str | os.PathLike, image: npt.ArrayLike) -> pathlib.Path:
     """Writes one frame (shape (height, width, 3), uint8) as PNG; returns the path."""
     path = pathlib.Path(path)
     arr = _check_frames(np.asarray(image)[None])[0]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    _mediapy().write_image(path, arr)
+    media = _mediapy()
+    with atomic_path(path) as tmp:
+        media.write_image(tmp, arr, fmt=path.suffix.lstrip(".") or "png")
     return path
 
 
