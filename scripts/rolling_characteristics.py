@@ -55,7 +55,9 @@ def main(argv: list[str] | None = None) -> int:
     ax[0].plot(load_kn, [s["effective_rolling_radius_m"] * 1e3 for s in rows], "o-", label="R_e")
     ax[0].plot(load_kn, [s["loaded_radius_m"] * 1e3 for s in rows], "s-", label="loaded")
     ax[0].axhline(
-        (TyreParams().radius + rolling.ROLL_TYRE.tread.radius) * 1e3, color="0.5", ls="--",
+        (TyreParams().radius + rolling.ROLL_TYRE.tread.radius) * 1e3,
+        color="0.5",
+        ls="--",
         label="unloaded (tread)",
     )
     ax[0].set_ylabel("radius [mm]")
