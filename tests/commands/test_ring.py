@@ -108,3 +108,29 @@ def test_bad_params_file_is_one_line_error(capsys, tmp_path, name, text, match):
 def test_negative_n_max_is_an_error(capsys):
     rc, _, err = _run(capsys, ["ring", "--n-max", "-1"])
     assert rc == 2 and "n_max must be >= 0" in err
+
+
+def test_ring_critical_speed_json(capsys):
+    assert cli.main(["ring", "--critical-speed", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    # The library's own critical speed (tests/theory/test_rotating_ring.py checks it).
+    assert out["critical_n"] == 8 and out["hoop_share"] == 0.0
+    assert out["critical_speed_kmh"] == pytest.approx(229.21, abs=0.01)
+    assert out["critical_speed_mps"] == pytest.approx(out["critical_speed_kmh"] / 3.6)
+    assert cli.main(["ring", "--critical-speed", "--hoop-share", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["critical_speed_kmh"] is None
+
+
+def test_ring_spinning_json(capsys):
+    assert cli.main(["ring", "--speed-kmh", "100", "--n-max", "4", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["speed_kmh"] == 100.0 and out["spin_rad_s"] == pytest.approx(100 / 3.6 / 0.3)
+    n2 = {r["direction"]: r for r in out["modes"] if r["n"] == 2 and r["group"] == "radial"}
+    w = out["spin_rad_s"] / (2 * 3.141592653589793)
+    assert n2["backward"]["freq_fixed_hz"] == pytest.approx(n2["backward"]["freq_hz"] - 2 * w)
+    assert n2["forward"]["freq_fixed_hz"] == pytest.approx(n2["forward"]["freq_hz"] + 2 * w)
+
+
+def test_ring_hoop_share_range(capsys):
+    assert cli.main(["ring", "--critical-speed", "--hoop-share", "1.5"]) == 2
+    assert "--hoop-share must be in [0, 1]" in capsys.readouterr().err

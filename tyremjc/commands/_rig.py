@@ -12,8 +12,12 @@ from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.sim.rolling import ROLL_TYRE
 from tyremjc.sim.rolling import RollOptions
+from tyremjc.sim.rolling import RollResult
 
-__all__ = ["add_rig_arguments", "options_from_args"]
+__all__ = ["VIDEO_FPS", "add_rig_arguments", "options_from_args", "write_roll_video"]
+
+#: Frame rate of the rolling videos [1/s].
+VIDEO_FPS = 30.0
 
 
 def add_rig_arguments(p: argparse.ArgumentParser, *, duration: float = 0.6) -> None:
@@ -61,3 +65,19 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
         window=args.window,
         **fields,
     )
+
+
+def write_roll_video(result: RollResult, path: str, speed: float, caption: str) -> None:
+    """Renders a roll's qpos frames with a camera that follows the axle along the road."""
+    from tyremjc.viz import render  # the OpenGL stack loads only for a video
+
+    frames = render.render_trajectory(
+        result.model,
+        result.qpos,
+        result.qpos_time,
+        VIDEO_FPS,
+        speed,
+        options=render.RenderOptions(track="rim_x", margin=1.6),
+        caption=caption,
+    )
+    render.write_video(path, frames, VIDEO_FPS)

@@ -13,8 +13,10 @@ from tyremjc._atomic import atomic_path
 from tyremjc.build.scene import Cleat
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import options_from_args
+from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import cleat as cleat_sim
 
 _VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -113,7 +115,7 @@ def run(args: argparse.Namespace) -> int:
     params = params_from_args(args)
     fields = {}
     if args.video is not None:
-        fields["qpos_interval"] = args.video_speed / 30.0
+        fields["qpos_interval"] = args.video_speed / VIDEO_FPS
     rig = options_from_args(args, **fields)
     options = cleat_sim.CleatOptions(
         rig=rig,
@@ -131,19 +133,12 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         summary["out"] = write_outputs(result, pathlib.Path(args.out), stem)
     if args.video is not None:
-        from tyremjc.viz import render
-
-        run = result.roll
-        frames = render.render_trajectory(
-            run.model,
-            run.qpos,
-            run.qpos_time,
-            30.0,
+        write_roll_video(
+            result.roll,
+            args.video,
             args.video_speed,
-            options=render.RenderOptions(track="rim_x", margin=1.6),
-            caption=f"cleat {args.height_mm:g} x {args.length_mm:g} mm, {args.speed_kmh:g} km/h",
+            f"cleat {args.height_mm:g} x {args.length_mm:g} mm, {args.speed_kmh:g} km/h",
         )
-        render.write_video(args.video, frames, 30.0)
         summary["video"] = args.video
     if args.json:
         print_json(summary)

@@ -13,8 +13,10 @@ import numpy as np
 from tyremjc._atomic import atomic_path
 from tyremjc.commands import params_from_args
 from tyremjc.commands import print_json
+from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import options_from_args
+from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import rolling
 
 _VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -117,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
     if args.video is not None:
         if not args.video_speed > 0:
             raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
-        fields["qpos_interval"] = args.video_speed / 30.0
+        fields["qpos_interval"] = args.video_speed / VIDEO_FPS
     if args.slip is not None:
         fields |= {"spin": "slip", "slip_ratio": args.slip}
         if args.effective_radius is not None:
@@ -137,18 +139,12 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         summary["out"] = write_outputs(result, pathlib.Path(args.out), stem)
     if args.video is not None:
-        from tyremjc.viz import render
-
-        frames = render.render_trajectory(
-            result.model,
-            result.qpos,
-            result.qpos_time,
-            30.0,
+        write_roll_video(
+            result,
+            args.video,
             args.video_speed,
-            options=render.RenderOptions(track="rim_x", margin=1.6),
-            caption=f"{args.speed_kmh:g} km/h, {args.load_n:g} N, brush tread",
+            f"{args.speed_kmh:g} km/h, {args.load_n:g} N, brush tread",
         )
-        render.write_video(args.video, frames, 30.0)
         summary["video"] = args.video
     if args.json:
         print_json(summary)
