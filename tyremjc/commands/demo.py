@@ -5,7 +5,8 @@
    against the ring and the lumped FE twin;
 3. the dynamic inflation at 220 kPa with the string sidewall, and its video;
 4. a drop onto the ground, and its video;
-5. a mode animation (a mosaic of the lowest distinct modes).
+5. free rolling on the test rig (60 km/h, 3 kN, the brush tread);
+6. a mode animation (a mosaic of the lowest distinct modes).
 
 Prints a summary and writes ``summary.json`` with every number; ``drop.json`` holds the
 same keys and numbers as ``tyremjc drop --json``. The output folder, OpenGL and the size
@@ -32,8 +33,9 @@ _DESCRIPTION = (
     "The whole project end to end, into renders/demo/: (1) the analytical ring's modes "
     "(eq. 3); (2) the MuJoCo beam+string tyre on a fixed rim, modes from mjd_transitionFD "
     "against the ring and the lumped FE twin; (3) the dynamic inflation at 220 kPa with the "
-    "string sidewall, and its video; (4) a drop onto the ground, and its video; (5) a mode "
-    "animation (a mosaic of the lowest distinct modes). Writes summary.json with every number."
+    "string sidewall, and its video; (4) a drop onto the ground, and its video; (5) free "
+    "rolling on the test rig (60 km/h, 3 kN); (6) a mode animation (a mosaic of the lowest "
+    "distinct modes). Writes summary.json with every number."
 )
 
 
@@ -55,7 +57,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _step(i: int, text: str) -> float:
-    print(f"\n[{i}/5] {text}", flush=True)
+    print(f"\n[{i}/6] {text}", flush=True)
     return time.perf_counter()
 
 
@@ -180,8 +182,24 @@ def run(args: argparse.Namespace) -> int:
     write_json("drop.json", summary_drop)
     summary["drop"] = summary_drop | {"wall_s": _done(start)}
 
-    # 5. Videos.
-    start = _step(5, "renders (EGL): mode animation, inflation, drop")
+    # 5. Rolling.
+    start = _step(5, "rolling rig: 60 km/h, 3 kN, free rolling on the brush tread (m = 64)")
+    from tyremjc.sim import rolling
+
+    rolled = rolling.roll(params, rolling.RollOptions())
+    summary_roll = rolled.summary()
+    print(
+        f"      rolling resistance {summary_roll['rolling_resistance_n']:.1f} N (coefficient "
+        f"{summary_roll['rolling_resistance_coefficient']:.4f}), R_e "
+        f"{summary_roll['effective_rolling_radius_m'] * 1e3:.2f} mm, Fz ripple "
+        f"{100 * summary_roll['fz_ripple_rms_n'] / summary_roll['load_n']:.2f} % RMS, "
+        f"{'steady' if summary_roll['steady'] else 'not steady'}"
+    )
+    write_json("roll.json", summary_roll)
+    summary["roll"] = summary_roll | {"wall_s": _done(start)}
+
+    # 6. Videos.
+    start = _step(6, "renders (EGL): mode animation, inflation, drop")
     if args.no_video:
         print("      skipped (--no-video)")
     else:
