@@ -61,11 +61,16 @@ class Pretension(ChoiceEnum):
     rotation. ``inflated``: chords under the tension that balances a follower pressure
     load, both linearised about the inflated state
     (:func:`tyremjc.theory.elements.polar_inflated_pretension_stiffness`); rotation-invariant.
-    ``none``: no pretension.
+    ``equilibrium``: the same chords under the tension of the inflated equilibrium with the
+    string sidewall (:mod:`tyremjc.theory.inflated_state`: the sidewalls carry about 71 % of
+    P b, T about 2.9 kN with Table 1); give the model the matching sidewall stiffness with
+    :func:`tyremjc.theory.inflated_state.equilibrium_params` (the commands'
+    ``--pretension equilibrium`` does). ``none``: no pretension.
     """
 
     STRING = "string"
     INFLATED = "inflated"
+    EQUILIBRIUM = "equilibrium"
     NONE = "none"
 
 

@@ -15,6 +15,7 @@ from tyremjc.build.config import Pretension
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.params import TyreParams
 from tyremjc.theory import elements
+from tyremjc.theory import inflated_state
 from tyremjc.theory.elements import Belt
 
 __all__ = [
@@ -60,7 +61,8 @@ def pretension_tendons(
         (coefficients over the element's 2a polar DOFs, stiffness) pairs: one string
         tendon (stiffness T/l) for ``string``, the non-zero eigenpairs of
         :func:`tyremjc.theory.elements.polar_inflated_pretension_stiffness` (stiffness may be
-        negative: geometric terms) for ``inflated``, none for ``none`` or zero pressure.
+        negative: geometric terms) for ``inflated`` and ``equilibrium`` (the inflated
+        state's chord tension), none for ``none`` or zero pressure.
     """
     a = config.belt.dofs_per_node
     if config.pretension is Pretension.NONE or params.pressure == 0:
@@ -68,7 +70,21 @@ def pretension_tendons(
     if config.pretension is Pretension.STRING:
         coef, k = elements.polar_string_stiffness(params, config.m, a)
         return [(coef, k)]
-    h = elements.polar_inflated_pretension_stiffness(params, config.m, a)
+    tension = None
+    if config.pretension is Pretension.EQUILIBRIUM:
+        tension = inflated_state.equilibrium_chord_tension(params, config.m)
+    h = elements.polar_inflated_pretension_stiffness(params, config.m, a, tension=tension)
+    if config.pretension is Pretension.EQUILIBRIUM:
+        # The sidewalls' preload f ds per node (the pressure the chords do not carry) as a
+        # central force: its geometric stiffness f ds / R on the tangential slides cancels
+        # the unbalanced pressure's, so that a rigid rotation stores no energy (each node's
+        # share split between its two elements).
+        state = inflated_state.inflated_equilibrium(params)
+        ds = elements.node_spacing(params, config.m)
+        k_t = 0.5 * state.sidewall_force * ds / params.radius
+        h = h.copy()
+        h[1, 1] += k_t
+        h[a + 1, a + 1] += k_t
     lam, vec = np.linalg.eigh(h)
     keep = np.abs(lam) > rtol * np.abs(lam).max()
     out = []

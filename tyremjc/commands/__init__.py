@@ -42,6 +42,43 @@ def params_from_args(args: argparse.Namespace) -> TyreParams:
     return load_params(args.params) if args.params else TyreParams()
 
 
+PRETENSIONS = ("string", "inflated", "equilibrium")
+
+
+def add_pretension_argument(parser: argparse.ArgumentParser) -> None:
+    """Adds ``--pretension {string,inflated,equilibrium}`` (the beam+string belt's)."""
+    parser.add_argument(
+        "--pretension",
+        type=choice,
+        default="string",
+        help="how the beam+string belt carries the inflation: string (the paper's T = P R b, "
+        "default), inflated (rotation-invariant chords carrying P R b), equilibrium (the "
+        "chords' tension and the sidewall's k_r from the inflated equilibrium with the "
+        "string sidewall; docs/inflated_state.md)",
+    )
+
+
+def pretension_from_args(
+    args: argparse.Namespace, params: TyreParams, belt: str
+) -> tuple[str | None, TyreParams]:
+    """The configured pretension and the parameters that go with it.
+
+    ``equilibrium`` replaces k_r by the sidewall's at the inflated equilibrium
+    (:func:`tyremjc.theory.inflated_state.equilibrium_params`). Belts other than beam+string
+    keep their default (none) unless a pretension is asked for explicitly.
+    """
+    pretension = args.pretension
+    if pretension not in PRETENSIONS:
+        raise ValueError(f"--pretension must be one of {list(PRETENSIONS)}, got {pretension!r}.")
+    if pretension == "equilibrium":
+        from tyremjc.theory import inflated_state
+
+        params = inflated_state.equilibrium_params(params)
+    if pretension == "string" and str(belt) != "beamstring":
+        return None, params
+    return pretension, params
+
+
 def choice(value: str) -> str:
     """An argparse ``type`` for closed choices: case-insensitive, as ``ChoiceEnum.parse``."""
     return str(value).strip().lower()

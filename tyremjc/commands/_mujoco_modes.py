@@ -35,7 +35,14 @@ def run(
         raise ValueError("--n-modes is only supported with --method fe.")
     check_modal_size(m, belt.dofs_per_node, method=method)
     solver = args.solver if args.solver in _TRANSITION_SOLVERS else "auto"
-    config = TyreModelConfig(belt=belt, m=m, rim="fixed", scene=False, formulation=args.formulation)
+    config = TyreModelConfig(
+        belt=belt,
+        m=m,
+        rim="fixed",
+        scene=False,
+        formulation=args.formulation,
+        pretension=getattr(args, "pretension_config", None),
+    )
     with mujoco_build_errors():
         model = build_model(params, config)
     result = modal.modal_analysis(model, params, config, method=method, solver=solver)
@@ -43,6 +50,7 @@ def run(
         "mass": "lumped",
         "timestep_s": float(model.opt.timestep),
         "formulation": str(config.formulation),
+        "pretension": config.pretension.value,
     }
     if method == "transition":
         info["solver"] = solver
@@ -53,5 +61,11 @@ def run_spinning(
     method: str, args: argparse.Namespace, params: TyreParams, belt: Belt, m: int, spin: float
 ) -> tuple[SpinningModes, SpinState]:
     """Travelling modes of the MuJoCo tyre spinning at ``spin`` [rad/s] by ``method``."""
-    config = TyreModelConfig(belt=belt, m=m, scene=False, formulation=args.formulation)
+    config = TyreModelConfig(
+        belt=belt,
+        m=m,
+        scene=False,
+        formulation=args.formulation,
+        pretension=getattr(args, "pretension_config", None),
+    )
     return spinning.spinning_modes(params, config, spin, method=method)

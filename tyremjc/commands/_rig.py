@@ -10,6 +10,7 @@ from tyremjc.build.scene import Floor
 from tyremjc.build.scene import Scene
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_pretension_argument
 from tyremjc.sim.rolling import ROLL_TYRE
 from tyremjc.sim.rolling import RollOptions
 from tyremjc.sim.rolling import RollResult
@@ -40,6 +41,7 @@ def add_rig_arguments(p: argparse.ArgumentParser, *, duration: float = 0.6) -> N
         "--duration", type=float, default=duration, help=f"simulated time [s] ({duration:g})"
     )
     p.add_argument("--window", type=float, default=0.2, help="final averaging window [s] (0.2)")
+    add_pretension_argument(p)
 
 
 def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions:
@@ -50,7 +52,11 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
     if args.road not in ("flat", "drum"):
         raise ValueError(f"--road must be one of ['flat', 'drum'], got {args.road!r}.")
     ground = (Floor(),) if args.road == "flat" else (Drum(diameter=args.drum_diameter),)
+    pretension = args.pretension
+    if pretension == "string" and args.belt != "beamstring":
+        pretension = None  # the belt's default
     tyre = ROLL_TYRE.replace(
+        pretension=pretension,
         belt=args.belt,
         m=args.m,
         formulation=args.formulation,

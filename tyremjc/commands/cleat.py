@@ -12,6 +12,7 @@ import numpy as np
 from tyremjc._atomic import atomic_path
 from tyremjc.build.scene import Cleat
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
@@ -113,6 +114,7 @@ def run(args: argparse.Namespace) -> int:
     if args.road != "flat":
         raise ValueError("--road must be 'flat' for a cleat (a cleat on a drum is not built yet).")
     params = params_from_args(args)
+    _, params = pretension_from_args(args, params, args.belt)
     fields = {}
     if args.video is not None:
         fields["qpos_interval"] = args.video_speed / VIDEO_FPS

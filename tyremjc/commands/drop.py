@@ -29,12 +29,14 @@ from tyremjc.build.config import RimParams
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_force_argument
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_pretension_argument
 from tyremjc.commands import add_progress_argument
 from tyremjc.commands import check_output_dir
 from tyremjc.commands import check_output_file
 from tyremjc.commands import check_work
 from tyremjc.commands import dumps_json
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands import progress_from_args
 from tyremjc.sim import drop
@@ -107,6 +109,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="rim mount: free joint or vertical rig (default free)",
     )
     add_belt_arguments(p, belt=d.tyre.belt.value, m=d.tyre.m)
+    add_pretension_argument(p)
     add_params_argument(p)
     _add_float_options(p, d, _RUN_OPTIONS)
     p.add_argument(
@@ -178,7 +181,11 @@ def options_from_args(args: argparse.Namespace) -> DropOptions:
         if not args.video_speed > 0:
             raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
         qpos_interval = args.video_speed / args.video_fps
+    pretension = args.pretension
+    if pretension == "string" and args.belt != "beamstring":
+        pretension = None  # the belt's default
     tyre = DROP_TYRE.replace(
+        pretension=pretension,
         rim=args.mount,
         belt=args.belt,
         m=args.m,
@@ -247,6 +254,7 @@ def write_outputs(out: pathlib.Path, result: drop.DropResult, summary: dict) -> 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     params = params_from_args(args)
+    _, params = pretension_from_args(args, params, args.belt)
     options = options_from_args(args)
     # Everything that can fail is checked before the simulation.
     if args.out:

@@ -9,11 +9,13 @@ from tyremjc import model as tyre_model
 from tyremjc.build import mjcf_io
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_pretension_argument
 from tyremjc.commands import check_output_dir
 from tyremjc.commands import check_output_file
 from tyremjc.commands import choice
 from tyremjc.commands import mujoco_build_errors
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -60,13 +62,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         metavar="PATH",
         help="output .xml file, or a folder (ending in / or existing)",
     )
+    add_pretension_argument(p)
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     params = params_from_args(args)
+    pretension, params = pretension_from_args(args, params, args.belt)
     config = tyre_model.TyreModelConfig(
+        pretension=pretension,
         belt=args.belt,
         m=args.m,
         rim=args.rim,

@@ -16,8 +16,10 @@ from collections.abc import Mapping
 from typing import Any
 
 from tyremjc.commands import add_params_argument
+from tyremjc.commands import add_pretension_argument
 from tyremjc.commands import check_modal_size
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.params import TyreParams
 from tyremjc.theory import elements
@@ -162,6 +164,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     speed.add_argument(
         "--spin-rad-s", type=float, default=None, help="spin the rim at this Omega [rad/s]"
     )
+    add_pretension_argument(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(run=run)
 
@@ -235,6 +238,12 @@ def run(args: argparse.Namespace) -> int:
     m = elements.validate_m(args.m)
     modeid.Grouping.parse(args.grouping)
     params = params_from_args(args)
+    args.pretension_config, params = pretension_from_args(args, params, belt.value)
+    if args.method == "fe" and args.pretension != "string":
+        raise ValueError(
+            f"--pretension {args.pretension} is a MuJoCo model option: use --method transition "
+            "or inverse (the finite-element belt of --method fe carries the paper's string)."
+        )
     if args.method not in METHODS:
         raise ValueError(f"--method must be one of {list(METHODS)}, got {args.method!r}.")
     spin = _spin(args, params)

@@ -12,6 +12,7 @@ import numpy as np
 
 from tyremjc._atomic import atomic_path
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
@@ -115,6 +116,7 @@ def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     _check_outputs(args)
     params = params_from_args(args)
+    _, params = pretension_from_args(args, params, args.belt)
     fields: dict[str, object] = {}
     if args.video is not None:
         if not args.video_speed > 0:

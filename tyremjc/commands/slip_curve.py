@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from tyremjc.commands import params_from_args
+from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import options_from_args
@@ -41,6 +42,7 @@ def run(args: argparse.Namespace) -> int:
     if args.workers is not None and not 1 <= args.workers <= 256:
         raise ValueError(f"--workers must be in [1, 256], got {args.workers!r}.")
     params = params_from_args(args)
+    _, params = pretension_from_args(args, params, args.belt)
     options = options_from_args(args)
     curve = slip.slip_curve(params, options, slips, workers=args.workers)
     out = curve.summary()

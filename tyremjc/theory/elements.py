@@ -288,7 +288,7 @@ def inflated_chord_tension(params: TyreParams, m: int) -> float:
 
 
 def polar_inflated_pretension_stiffness(
-    params: TyreParams, m: int, dofs_per_node: int
+    params: TyreParams, m: int, dofs_per_node: int, *, tension: float | None = None
 ) -> np.ndarray:
     r"""Pretension of the inflated state: tensioned chords balanced by a follower pressure.
 
@@ -308,6 +308,9 @@ def polar_inflated_pretension_stiffness(
         params: Tyre parameters (pressure, width, radius).
         m: Number of elements [-].
         dofs_per_node: 2 or 3 (the rotation DOF takes no part).
+        tension: Chord tension [N]; None is :func:`inflated_chord_tension` (the belt carries
+            the whole pressure). The inflated state of the string sidewall
+            (:func:`tyremjc.theory.inflated_state.equilibrium_chord_tension`) carries less.
 
     Returns:
         The element matrix over the polar DOFs of its two nodes, (2a, 2a) [N/m].
@@ -322,7 +325,8 @@ def polar_inflated_pretension_stiffness(
     t = np.zeros((4, 2 * a))
     t[0:2, 0:2] = basis[0]
     t[2:4, a : a + 2] = basis[1]
-    k_geo = inflated_chord_tension(params, m) / chord_length(params, m)
+    chord_tension = inflated_chord_tension(params, m) if tension is None else tension
+    k_geo = chord_tension / chord_length(params, m)
     chord = np.array([np.cos(alpha) - 1.0, np.sin(alpha)])
     chord /= np.linalg.norm(chord)
     normal = np.eye(2) - np.outer(chord, chord)
