@@ -58,8 +58,22 @@ def add_pretension_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def config_pretension(args: argparse.Namespace) -> str | None:
+    """``--pretension`` as a ``TyreModelConfig.pretension``, validated.
+
+    The default ``string`` is the beam+string belt's: other belts then keep their own
+    default (None: no pretension) unless a pretension is asked for explicitly.
+    """
+    pretension = args.pretension
+    if pretension not in PRETENSIONS:
+        raise ValueError(f"--pretension must be one of {list(PRETENSIONS)}, got {pretension!r}.")
+    if pretension == "string" and str(args.belt).lower() != "beamstring":
+        return None
+    return pretension
+
+
 def pretension_from_args(
-    args: argparse.Namespace, params: TyreParams, belt: str
+    args: argparse.Namespace, params: TyreParams
 ) -> tuple[str | None, TyreParams]:
     """The configured pretension and the parameters that go with it.
 
@@ -67,15 +81,11 @@ def pretension_from_args(
     (:func:`tyremjc.theory.inflated_state.equilibrium_params`). Belts other than beam+string
     keep their default (none) unless a pretension is asked for explicitly.
     """
-    pretension = args.pretension
-    if pretension not in PRETENSIONS:
-        raise ValueError(f"--pretension must be one of {list(PRETENSIONS)}, got {pretension!r}.")
+    pretension = config_pretension(args)
     if pretension == "equilibrium":
         from tyremjc.theory import inflated_state
 
         params = inflated_state.equilibrium_params(params)
-    if pretension == "string" and str(belt) != "beamstring":
-        return None, params
     return pretension, params
 
 

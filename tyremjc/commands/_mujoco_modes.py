@@ -14,6 +14,7 @@ from tyremjc.analysis.spinning import SpinState
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tyre import build_model
 from tyremjc.commands import check_modal_size
+from tyremjc.commands import config_pretension
 from tyremjc.commands import mujoco_build_errors
 from tyremjc.params import TyreParams
 from tyremjc.theory.elements import Belt
@@ -41,7 +42,7 @@ def run(
         rim="fixed",
         scene=False,
         formulation=args.formulation,
-        pretension=getattr(args, "pretension_config", None),
+        pretension=config_pretension(args),
     )
     with mujoco_build_errors():
         model = build_model(params, config)
@@ -66,6 +67,6 @@ def run_spinning(
         m=m,
         scene=False,
         formulation=args.formulation,
-        pretension=getattr(args, "pretension_config", None),
+        pretension=config_pretension(args),
     )
     return spinning.spinning_modes(params, config, spin, method=method)

@@ -11,11 +11,21 @@ from tyremjc.build.scene import Scene
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import add_pretension_argument
+from tyremjc.commands import check_output_dir
+from tyremjc.commands import check_output_file
+from tyremjc.commands import config_pretension
 from tyremjc.sim.rolling import ROLL_TYRE
 from tyremjc.sim.rolling import RollOptions
 from tyremjc.sim.rolling import RollResult
+from tyremjc.viz.video import VIDEO_SUFFIXES
 
-__all__ = ["VIDEO_FPS", "add_rig_arguments", "options_from_args", "write_roll_video"]
+__all__ = [
+    "VIDEO_FPS",
+    "add_rig_arguments",
+    "check_outputs",
+    "options_from_args",
+    "write_roll_video",
+]
 
 #: Frame rate of the rolling videos [1/s].
 VIDEO_FPS = 30.0
@@ -52,11 +62,8 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
     if args.road not in ("flat", "drum"):
         raise ValueError(f"--road must be one of ['flat', 'drum'], got {args.road!r}.")
     ground = (Floor(),) if args.road == "flat" else (Drum(diameter=args.drum_diameter),)
-    pretension = args.pretension
-    if pretension == "string" and args.belt != "beamstring":
-        pretension = None  # the belt's default
     tyre = ROLL_TYRE.replace(
-        pretension=pretension,
+        pretension=config_pretension(args),
         belt=args.belt,
         m=args.m,
         formulation=args.formulation,
@@ -71,6 +78,14 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
         window=args.window,
         **fields,
     )
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """``--video`` and ``--out`` are checked before any simulation (as ``tyremjc drop``)."""
+    if args.video is not None:
+        check_output_file(args.video, "--video", VIDEO_SUFFIXES)
+    if args.out is not None:
+        check_output_dir(args.out, "--out")
 
 
 def write_roll_video(result: RollResult, path: str, speed: float, caption: str) -> None:

@@ -16,11 +16,10 @@ from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
+from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import options_from_args
 from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import cleat as cleat_sim
-
-_VIDEO_SUFFIXES = (".mp4", ".gif")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -98,14 +97,7 @@ def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -
 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
-    if args.video is not None and not args.video.lower().endswith(_VIDEO_SUFFIXES):
-        raise ValueError(f"--video must end in .mp4 or .gif, got {args.video!r}.")
-    if (
-        args.out is not None
-        and pathlib.Path(args.out).exists()
-        and not pathlib.Path(args.out).is_dir()
-    ):
-        raise ValueError(f"--out {args.out!r} exists and is not a folder.")
+    check_outputs(args)
     for flag, value in (("--height-mm", args.height_mm), ("--length-mm", args.length_mm)):
         if not (np.isfinite(value) and value > 0):
             raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
@@ -114,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
     if args.road != "flat":
         raise ValueError("--road must be 'flat' for a cleat (a cleat on a drum is not built yet).")
     params = params_from_args(args)
-    _, params = pretension_from_args(args, params, args.belt)
+    _, params = pretension_from_args(args, params)
     fields = {}
     if args.video is not None:
         fields["qpos_interval"] = args.video_speed / VIDEO_FPS

@@ -34,6 +34,7 @@ from tyremjc.commands import add_progress_argument
 from tyremjc.commands import check_output_dir
 from tyremjc.commands import check_output_file
 from tyremjc.commands import check_work
+from tyremjc.commands import config_pretension
 from tyremjc.commands import dumps_json
 from tyremjc.commands import params_from_args
 from tyremjc.commands import pretension_from_args
@@ -181,11 +182,8 @@ def options_from_args(args: argparse.Namespace) -> DropOptions:
         if not args.video_speed > 0:
             raise ValueError(f"--video-speed must be > 0, got {args.video_speed!r}.")
         qpos_interval = args.video_speed / args.video_fps
-    pretension = args.pretension
-    if pretension == "string" and args.belt != "beamstring":
-        pretension = None  # the belt's default
     tyre = DROP_TYRE.replace(
-        pretension=pretension,
+        pretension=config_pretension(args),
         rim=args.mount,
         belt=args.belt,
         m=args.m,
@@ -254,7 +252,7 @@ def write_outputs(out: pathlib.Path, result: drop.DropResult, summary: dict) -> 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     params = params_from_args(args)
-    _, params = pretension_from_args(args, params, args.belt)
+    _, params = pretension_from_args(args, params)
     options = options_from_args(args)
     # Everything that can fail is checked before the simulation.
     if args.out:

@@ -69,7 +69,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     params = params_from_args(args)
-    pretension, params = pretension_from_args(args, params, args.belt)
+    pretension, params = pretension_from_args(args, params)
     config = tyre_model.TyreModelConfig(
         pretension=pretension,
         belt=args.belt,

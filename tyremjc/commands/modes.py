@@ -238,7 +238,7 @@ def run(args: argparse.Namespace) -> int:
     m = elements.validate_m(args.m)
     modeid.Grouping.parse(args.grouping)
     params = params_from_args(args)
-    args.pretension_config, params = pretension_from_args(args, params, belt.value)
+    _, params = pretension_from_args(args, params)
     if args.method == "fe" and args.pretension != "string":
         raise ValueError(
             f"--pretension {args.pretension} is a MuJoCo model option: use --method transition "

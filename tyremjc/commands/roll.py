@@ -16,11 +16,10 @@ from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
 from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
+from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import options_from_args
 from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import rolling
-
-_VIDEO_SUFFIXES = (".mp4", ".gif")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -62,19 +61,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _check_outputs(args: argparse.Namespace) -> None:
-    """Output paths are checked before any simulation."""
-    if args.video is not None:
-        if not args.video.lower().endswith(_VIDEO_SUFFIXES):
-            raise ValueError(f"--video must end in .mp4 or .gif, got {args.video!r}.")
-        parent = pathlib.Path(args.video).resolve().parent
-        if not parent.is_dir():
-            raise ValueError(f"--video: folder {str(parent)!r} does not exist.")
-    if args.out is not None and pathlib.Path(args.out).exists():
-        if not pathlib.Path(args.out).is_dir():
-            raise ValueError(f"--out {args.out!r} exists and is not a folder.")
-
-
 def write_outputs(result: rolling.RollResult, out: pathlib.Path, stem: str) -> list[str]:
     """Writes the series (CSV with units, npz), the summary (JSON) and a plot, atomically."""
     out.mkdir(parents=True, exist_ok=True)
@@ -114,9 +100,9 @@ def write_outputs(result: rolling.RollResult, out: pathlib.Path, stem: str) -> l
 
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
-    _check_outputs(args)
+    check_outputs(args)
     params = params_from_args(args)
-    _, params = pretension_from_args(args, params, args.belt)
+    _, params = pretension_from_args(args, params)
     fields: dict[str, object] = {}
     if args.video is not None:
         if not args.video_speed > 0:

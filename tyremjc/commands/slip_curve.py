@@ -42,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     if args.workers is not None and not 1 <= args.workers <= 256:
         raise ValueError(f"--workers must be in [1, 256], got {args.workers!r}.")
     params = params_from_args(args)
-    _, params = pretension_from_args(args, params, args.belt)
+    _, params = pretension_from_args(args, params)
     options = options_from_args(args)
     curve = slip.slip_curve(params, options, slips, workers=args.workers)
     out = curve.summary()
