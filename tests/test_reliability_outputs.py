@@ -130,7 +130,8 @@ def test_drop_video_camera_is_fixed_to_the_ground(gl, short_drop):
 
     settings = sim_videos.VideoSettings(width=320, height=240, fps=10, video_seconds=0.8)
     frames, speed = sim_videos.drop_frames(short_drop, settings=settings, magnify=3.0)
-    assert frames.shape == (9, 240, 320, 3) and speed == pytest.approx(0.1)
+    # 0.08 s (and the last step's overshoot, 0.24 ms) played in 0.8 s.
+    assert frames.shape == (9, 240, 320, 3) and speed == pytest.approx(0.1, rel=4e-3)
     view, strip = frames[:, :, :224], frames[:, :, 224:]  # strip: 2 round(0.15 w) = 96 px
     # The floor (the bottom corners of the view) does not move while the tyre falls ...
     corners = np.concatenate([view[:, -12:, :20], view[:, -12:, -20:]], axis=2).astype(float)

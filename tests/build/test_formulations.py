@@ -50,67 +50,68 @@ _RADIAL_RTOL = {
 # measured by test_sms_radial_errors_are_the_recorded_ones' own route: the MuJoCo sms
 # model's modes (formulation_modes.model_modes: mjd_inverseFD's K and M plus the solver's
 # inertia of the rows) against the exact lumped belt of tyremjc.theory.fe (Bloch). The
-# automatic cap was bisected to SMS_ACCURACY = 1 % at n = 10 (m <= 256) and raised to the
-# floor at m = 512. Tolerance: 3x the measured discrepancy between that route and the
-# Bloch prediction of tyremjc.build.spectrum (radial_errors), an independent second route.
+# automatic cap was bisected to SMS_ACCURACY = 1 % over the 300 Hz band (radial n = 9
+# binds, m <= 128) and raised to the floor at m = 256 and 512. Tolerance: 3x the measured
+# discrepancy between that route and the Bloch prediction of tyremjc.build.spectrum
+# (radial_errors), an independent second route.
 # ("inextensible+sms", 512) was recorded with the same route once (14.7 s, too slow for
 # the suite); the test checks the Bloch route against it.
 # A table of numbers, four a line:
 # fmt: off
 _SMS_RADIAL_ERRORS = {
     ("sms", 32): (
-        [-8.2345241736e-13, -8.5241005181e-06, -1.2968674809e-05, -6.6614411980e-05,
-         -2.3495077022e-04, -6.0881590921e-04, -1.3030694101e-03, -2.4520560832e-03,
-         -4.2003068901e-03, -6.6843755707e-03, -9.9999910702e-03],
-        2e-12,  # measured 6.2e-13
+        [-9.6667118754e-13, -1.2853666185e-05, -1.9531624888e-05, -1.0018285578e-04,
+         -3.5322856117e-04, -9.1499853016e-04, -1.9573421302e-03, -3.6800208889e-03,
+         -6.2954762890e-03, -9.9999881517e-03, -1.4923278065e-02],
+        1e-12,  # measured 1.2e-13 (round-off floor 1e-12)
     ),
     ("sms", 64): (
-        [-1.3744561045e-13, -8.1498181399e-06, -1.2425970793e-05, -6.3747252569e-05,
-         -2.2467389339e-04, -5.8249834060e-04, -1.2491006428e-03, -2.3595809788e-03,
-         -4.0701319555e-03, -6.5546916867e-03, -9.9999915841e-03],
-        4.5e-12,  # measured 1.6e-12
+        [-4.4964032497e-14, -1.2535608770e-05, -1.9088955688e-05, -9.7788009784e-05,
+         -3.4452982674e-04, -8.9293834800e-04, -1.9137466421e-03, -3.6118785887e-03,
+         -6.2217588732e-03, -9.9999891819e-03, -1.5214741730e-02],
+        5.3e-12,  # measured 1.8e-12
     ),
     ("sms", 128): (
-        [5.2158277697e-13, -8.1410583704e-06, -1.2418788826e-05, -6.3686618989e-05,
-         -2.2439569012e-04, -5.8172399428e-04, -1.2474705892e-03, -2.3567946953e-03,
-         -4.0662908435e-03, -6.5509938778e-03, -9.9999953156e-03],
-        3e-11,  # measured 1.0e-11
+        [2.9709568139e-13, -1.2529355970e-05, -1.9088887083e-05, -9.7750932126e-05,
+         -3.4429983180e-04, -8.9226037622e-04, -1.9123394936e-03, -3.6096691887e-03,
+         -6.2194201518e-03, -9.9999948201e-03, -1.5223232517e-02],
+        3.1e-11,  # measured 1e-11
     ),
     ("sms", 256): (
-        [1.8112178424e-12, -8.1415034804e-06, -1.2420967464e-05, -6.3691630232e-05,
-         -2.2439598752e-04, -5.8170504695e-04, -1.2474127729e-03, -2.3566806544e-03,
-         -4.0661228851e-03, -6.5508273519e-03, -9.9999955204e-03],
-        6e-11,  # measured 2.0e-11
+        [-2.3752555478e-11, -1.6496176656e-05, -2.5107156955e-05, -1.2838891137e-04,
+         -4.5203668090e-04, -1.1710645397e-03, -2.5086082752e-03, -4.7313590344e-03,
+         -8.1421794242e-03, -1.3068721982e-02, -1.9847320060e-02],
+        7.5e-11,  # measured 2.5e-11
     ),
     ("sms", 512): (
-        [1.5149126398e-10, -3.5012939807e-06, -5.3491884850e-06, -2.7470709235e-05,
-         -9.6817233621e-05, -2.5106922976e-04, -5.3870930902e-04, -1.0187305102e-03,
-         -1.7602519113e-03, -2.8419339679e-03, -4.3511133372e-03],
-        6e-11,  # measured 2.1e-11
+        [1.5258416752e-10, -3.5012934326e-06, -5.3491879166e-06, -2.7470708563e-05,
+         -9.6817249418e-05, -2.5106922930e-04, -5.3870930905e-04, -1.0187305103e-03,
+         -1.7602519116e-03, -2.8419339683e-03, -4.3511133376e-03],
+        8.6e-11,  # measured 2.9e-11
     ),
     ("inextensible+sms", 32): (
-        [-1.6727730312e-12, 1.4765539284e-03, 5.9676121837e-04, 2.4683523877e-04,
-         -4.2367514426e-05, -4.7908534339e-04, -1.2110983623e-03, -2.3849538954e-03,
-         -4.1507282242e-03, -6.6478459411e-03, -9.9736405228e-03],
-        3e-12,  # measured 1.0e-12
+        [-6.4637184494e-13, 1.4765539289e-03, 5.9273930073e-04, 2.1464339659e-04,
+         -1.6061969576e-04, -7.8759873813e-04, -1.8717944762e-03, -3.6259263748e-03,
+         -6.2687312634e-03, -9.9999916890e-03, -1.4951352791e-02],
+        1.2e-12,  # measured 3.8e-13
     ),
     ("inextensible+sms", 64): (
-        [1.2601031329e-12, 1.4641053862e-03, 5.9637831012e-04, 2.5719718095e-04,
-         -1.9949427101e-05, -4.3777034878e-04, -1.1401942198e-03, -2.2741009797e-03,
-         -4.0010137255e-03, -6.4976391909e-03, -9.9522870557e-03],
-        7e-12,  # measured 2.4e-12
+        [-1.7198464874e-12, 1.4641053854e-03, 5.9228150158e-04, 2.2442995946e-04,
+         -1.4033383253e-04, -7.5214948097e-04, -1.8148889593e-03, -3.5464596699e-03,
+         -6.1879242348e-03, -9.9999969428e-03, -1.5253701462e-02],
+        1.5e-12,  # measured 4.7e-13
     ),
     ("inextensible+sms", 128): (
-        [-2.4341639815e-12, 1.4610138437e-03, 5.9619029244e-04, 2.5913452128e-04,
-         -1.6627673113e-05, -4.3321670798e-04, -1.1342735718e-03, -2.2666378913e-03,
-         -3.9921849392e-03, -6.4886940074e-03, -9.9468247902e-03],
-        1.2e-12,  # measured 4.0e-13
+        [-2.1453949728e-12, 1.4610138439e-03, 5.9208544675e-04, 2.2631042919e-04,
+         -1.3721282367e-04, -7.4812343475e-04, -1.8101527873e-03, -3.5414274345e-03,
+         -6.1838319105e-03, -9.9999935939e-03, -1.5264734363e-02],
+        2.1e-12,  # measured 6.8e-13
     ),
     ("inextensible+sms", 512): (
-        [-8.2501339094e-11, 1.4600494773e-03, 6.0041679283e-04, 2.9401416531e-04,
-         1.1036264283e-04, -1.0266530886e-04, -4.2520284102e-04, -9.2782614486e-04,
-         -1.6848708106e-03, -2.7776915775e-03, -4.2951504059e-03],
-        3.2e-10,  # measured 1.07e-10
+        [-6.0366822652e-11, 1.4600494753e-03, 6.0041678509e-04, 2.9401416863e-04,
+         1.1036263192e-04, -1.0266534102e-04, -4.2520288375e-04, -9.2782617639e-04,
+         -1.6848708572e-03, -2.7776916215e-03, -4.2951504301e-03],
+        3.8e-10,  # measured 1.3e-10
     ),
 }
 # fmt: on
@@ -371,7 +372,7 @@ def test_sms_cap_below_the_floor_is_refused(params):
     assert np.max(ok.eq_solimp[:, 0]) < SMS_X_LIMIT_IMPEDANCE
 
 
-@pytest.mark.parametrize(("m", "raised"), [(256, False), (512, True)])
+@pytest.mark.parametrize(("m", "raised"), [(128, False), (256, True), (512, True)])
 def test_sms_automatic_cap_is_raised_to_the_floor_at_large_m(params, m, raised):
     # The errors themselves are pinned by test_sms_radial_errors_are_the_recorded_ones.
     config = TyreModelConfig(m=m, formulation="sms")
@@ -417,10 +418,16 @@ def test_sms_stable_step_does_not_shrink_with_m(params, m):
     # The rows cap every element mode at omega_c: the step is set by the cap, not by m.
     config = TyreModelConfig(m=m, formulation="sms", damping=2e-6, sidewall_damping=2000.0)
     omega_c = 2 * np.pi * bloch.selective_cap(params, config)
-    assert 1200.0 < omega_c / (2 * np.pi) < 1280.0  # documented: 1240 Hz
-    assert bloch.spectrum(params, config).omega_max < 1.02 * omega_c
+    # Documented: about 1000 Hz at m = 64 and 128, 873 Hz at m = 256 (radial n = 9 of the
+    # 300 Hz band sets it).
+    assert 850.0 < omega_c / (2 * np.pi) < 1010.0
+    # The pretension string and the sidewall add to the capped element modes: measured
+    # 1.004 (m = 64, 128) and 1.021 (m = 256, at the floor's lower cap) of omega_c.
+    assert bloch.spectrum(params, config).omega_max < 1.03 * omega_c
     h = bloch.stable_timestep(params, config)
-    assert 2.45e-4 < h < 2.65e-4
+    # The capped spectrum's explicit limit 2 / omega_c, less the damping's share:
+    # measured 0.995 (m = 64) to 0.977 (m = 256) of it.
+    assert 0.95 * 2.0 / omega_c < h < 2.0 / omega_c
     assert h > 0.2 * m * bloch.stable_timestep(params, config.replace(formulation="exact"))
 
 

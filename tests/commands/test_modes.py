@@ -136,3 +136,36 @@ def test_transition_modes_of_a_formulation(capsys):
     for rec in radial:
         expected = spectrum.radial_omega[rec["n"]] / (2 * np.pi)
         assert rec["freq_hz"] == pytest.approx(expected, rel=1e-8)
+
+
+def test_a_formulation_shows_its_error_per_mode_against_exact(capsys):
+    # issue 17: `modes --formulation F` pairs every exact mode with the formulation's.
+    argv = ["modes", "-m", "32", "--method", "transition", "--formulation", "sms", "--json"]
+    argv += ["--damping", "2e-6", "--sidewall-damping", "2000"]
+    out = _json(capsys, argv)
+    band = out["band"]
+    assert band["band_hz"] == 300.0 and band["band_ok"] is True
+    # The cap was bisected to 1 % at the band's top mode (measured 0.99999 %, m = 32).
+    assert band["band_max_freq_error"] == pytest.approx(0.01, abs=1e-6)
+    assert band["band_max_damping_error"] < 0.011
+    rows = out["band_modes"]
+    assert len(rows) == 3 * 32
+    inside = [r for r in rows if r["in_band"]]
+    assert {r["group"] for r in inside} == {"radial"} and len(inside) == 19
+    # Exact radial n = 0 of the lumped twin, a second route (Bloch of tyremjc.theory.fe).
+    exact = fe.bloch_spectrum(TyreParams(), "beamstring", 32, mass="lumped").freq_hz[0, 0]
+    assert rows[0]["n"] == 0 and rows[0]["exact_freq_hz"] == pytest.approx(exact, rel=1e-7)
+    assert {"rotation", "tangential", "radial"} == set(band["outside_band"])
+
+
+def test_a_cap_too_low_is_reported_outside_the_band(capsys):
+    argv = ["modes", "-m", "32", "--method", "transition", "--formulation", "sms=600"]
+    assert cli.main(argv) == 0
+    text = capsys.readouterr().out
+    assert "band 0-300 Hz DOES NOT HOLD" in text
+    assert "undamped: try --damping 2e-6 --sidewall-damping 2000" in text
+
+
+def test_damping_options_are_refused_for_the_fe_method(capsys):
+    assert cli.main(["modes", "-m", "8", "--damping", "1e-6"]) == 2
+    assert "--damping and --sidewall-damping are MuJoCo model options" in capsys.readouterr().err

@@ -453,7 +453,9 @@ def test_cli_json_keys(capsys, tmp_path):
     doc = json.loads(out)
     assert _REQUIRED_KEYS <= set(doc)
     assert {"bounce_count", "steps", "timestep_s", "real_time_factor"} <= set(doc)
-    assert doc["settled"] is False and doc["sim_time_s"] == pytest.approx(0.05, abs=1e-4)
+    # The run stops at the first step at or after the duration.
+    step = doc["timestep_s"]
+    assert doc["settled"] is False and 0.05 <= doc["sim_time_s"] < 0.05 + step + 1e-12
     stem = "drop_beamstring_m16_free_h20mm_rim10kg_load2000N"
     for suffix in (".npz", ".csv", "_summary.json"):
         assert (tmp_path / f"{stem}{suffix}").is_file()
@@ -574,30 +576,31 @@ def sms64(params) -> drop.DropResult:
 
 
 def test_default_drop_sms_reproduces_the_exact_one_at_m64(exact64, sms64, params):
-    """The README's drop table: sms (default) vs exact at m = 64, "within 0.1 %".
+    """The README's drop table: sms (default) vs exact at m = 64, "within 0.25 %".
 
-    Measured (this test; the README rounds them): peak force 8536.70 vs 8540.71 N
-    (-4.70e-4), maximum deflection 17.7357 vs 17.7180 mm (+9.99e-4), static deflection
-    5.71010 vs 5.70990 mm (+3.50e-5), settling at 0.790470 vs 0.790469 s, 2 bounces each,
-    contact over 3 nodes (58.9 mm), rim-height histories within 0.240 mm.
+    Measured (this test; the README rounds them): peak force 8522.54 vs 8540.71 N
+    (-2.13e-3: -3.2e-3 from the formulation at the exact step, +1.1e-3 from the step,
+    docs/accuracy_band.md), maximum deflection 17.7156 vs 17.7180 mm (-1.36e-4), static
+    deflection 5.71004 vs 5.70990 mm (+2.4e-5), settling at 0.79068 vs 0.79047 s, 2 bounces
+    each, contact over 3 nodes (58.9 mm).
     """
     assert str(sms64.options.tyre.formulation) == "sms"
     assert exact64.options.tyre.m == sms64.options.tyre.m == 64
     assert exact64.settled and sms64.settled
-    # Tolerances 3x the measured differences.
-    np.testing.assert_allclose(sms64.peak_force, exact64.peak_force, rtol=1.4e-3)
-    np.testing.assert_allclose(sms64.max_deflection, exact64.max_deflection, rtol=3.0e-3)
-    np.testing.assert_allclose(sms64.static_deflection, exact64.static_deflection, rtol=1.05e-4)
-    # The README's "within 0.1 %" (peak force, deflections, settling), as stated.
+    # Tolerances about 2-3x the measured differences.
+    np.testing.assert_allclose(sms64.peak_force, exact64.peak_force, rtol=4.5e-3)
+    np.testing.assert_allclose(sms64.max_deflection, exact64.max_deflection, rtol=4e-4)
+    np.testing.assert_allclose(sms64.static_deflection, exact64.static_deflection, rtol=7.5e-5)
+    # The README's "within 0.25 %" (peak force, deflections, settling), as stated.
     for a, b in (
         (sms64.peak_force, exact64.peak_force),
         (sms64.max_deflection, exact64.max_deflection),
         (sms64.static_deflection, exact64.static_deflection),
         (sms64.settle_time, exact64.settle_time),
     ):
-        assert abs(a / b - 1) < 1e-3
+        assert abs(a / b - 1) < 2.5e-3
     # Settling is detected on the rest checks' grid (about every 1 ms of simulated time,
-    # 1.08 ms for sms): equal to within one check.
+    # 1.19 ms for sms): equal to within one check.
     assert abs(sms64.settle_time - exact64.settle_time) <= 1.1e-3
     assert sms64.bounce_count == exact64.bounce_count == 2
     for r in (exact64, sms64):

@@ -23,7 +23,7 @@ from tyremjc.build.tyre import belt_dof_indices
 from tyremjc.params import TyreParams
 from tyremjc.theory import modeid
 
-__all__ = ["FormulationModes", "joint_to_polar", "model_modes", "sms_inertia"]
+__all__ = ["FormulationModes", "joint_to_polar", "model_modes", "sms_inertia", "sms_rows"]
 
 
 def joint_to_polar(params: TyreParams, config: TyreModelConfig) -> np.ndarray:
@@ -105,6 +105,17 @@ def _is_sms_row(name: str) -> bool:
     return name.rsplit("/", 1)[-1].startswith(sms_equality_name(""))
 
 
+def sms_rows(model: mujoco.MjModel) -> np.ndarray:
+    """Which equality constraints of a compiled model are ``sms`` inertia rows, (neq,) bool."""
+    return np.array(
+        [
+            model.eq_type[i] == int(mujoco.mjtEq.mjEQ_TENDON) and _is_sms_row(model.eq(i).name)
+            for i in range(model.neq)
+        ],
+        dtype=bool,
+    )
+
+
 def sms_inertia(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
     """The tendons that carry ``sms`` rows in a compiled model, and the rows' inertia.
 
@@ -115,13 +126,7 @@ def sms_inertia(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
         (tendon ids, shape (k,); a_t = d / ((1 - d) invweight0_t) [kg, kg m^2]), empty
         without ``sms``.
     """
-    rows = np.array(
-        [
-            model.eq_type[i] == int(mujoco.mjtEq.mjEQ_TENDON) and _is_sms_row(model.eq(i).name)
-            for i in range(model.neq)
-        ],
-        dtype=bool,
-    )
+    rows = sms_rows(model)
     tendons = model.eq_obj1id[rows].astype(int)
     d = model.eq_solimp[rows, 0]
     return tendons, d / ((1.0 - d) * model.tendon_invweight0[tendons])

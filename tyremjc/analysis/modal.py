@@ -266,7 +266,10 @@ def linearize_transition(
             non-linear springs.
         fd: ``mujoco`` (``mjd_transitionFD``, one state coordinate at a time), ``colored``
             (:mod:`tyremjc.analysis.colored_fd`: the same differences, columns without a common row
-            perturbed together; a sparse A), or ``auto``: colored above 384 DOFs.
+            perturbed together; a sparse A), or ``auto``: colored above 384 DOFs for models
+            without equality constraints (the ``sms`` rows couple every DOF through the
+            constraint solver, so A is not sparse: colored differences of an ``sms`` model
+            at m = 256 gave 79 spurious negative eigenvalues).
         qvel: Velocity of the linearisation point, shape (nv,); zero if None (a spinning
             rim: :mod:`tyremjc.analysis.spinning`).
 
@@ -277,7 +280,8 @@ def linearize_transition(
         data = _data_at(model, qpos, qvel)
         if fd not in ("auto", "mujoco", "colored"):
             raise ValueError(f"fd must be 'auto', 'mujoco' or 'colored', got {fd!r}.")
-        if fd == "colored" or (fd == "auto" and model.nv > _COLORED_MIN_NV and model.na == 0):
+        sparse = model.na == 0 and model.neq == 0
+        if fd == "colored" or (fd == "auto" and model.nv > _COLORED_MIN_NV and sparse):
             a = colored_fd.transition_colored(model, data, eps, centered=centered)
         else:
             nx = 2 * model.nv + model.na

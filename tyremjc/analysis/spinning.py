@@ -24,6 +24,7 @@ import numpy as np
 
 from tyremjc import _naming as names
 from tyremjc.analysis import modal
+from tyremjc.analysis.formulation_modes import sms_rows
 from tyremjc.build.config import RimMount
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.tyre import belt_dof_indices
@@ -110,6 +111,9 @@ def steady_state(
     jac = k - spin**2 * np.diag(mt)
     data = mujoco.MjData(model)
     data.qvel[spin_dof] = spin
+    # The inertia-only rows of sms carry no force at rest in the rim's frame; active, they
+    # filter the residual through the solver (tolerance 1e-8) and Newton stalls above tol.
+    data.eq_active[sms_rows(model)] = 0
     scale = max(float(np.max(mt)) * spin**2 * params.radius, 1e-300)
     residual = np.inf
     for _ in range(max_iter):

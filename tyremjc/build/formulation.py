@@ -37,6 +37,15 @@ compiled model. What each lever costs and keeps is measured in ``docs/performanc
     The stiffness-proportional damping beta moves from the tendons to the hinge joints
     (implicit there); the high radial and tangential modes lose theirs.
 
+``band=B``
+    The top B of the formulation's accuracy band [Hz] (default :data:`BAND_HZ`, 300 Hz,
+    the in-plane range tyre models claim). It is the contract of the faster formulations:
+    every mode of the exact model below B, in every group, keeps its frequency within
+    :data:`SMS_ACCURACY` (1 %) and its damping ratio within 20 %
+    (:mod:`tyremjc.analysis.band` checks it on the compiled models). The automatic
+    ``sms`` cap and the automatic step are chosen from it. It changes no lever: ``exact``
+    stays the reference whatever its band.
+
 ``fast`` (experimental) is ``inextensible+relrot+jointdamp``, the best of the levers
 before ``sms``, kept for comparison in the benchmark. The ``discrete`` integrator
 (implicit in stiffness) is chosen with ``TyreModelConfig.integrator``.
@@ -48,6 +57,8 @@ import dataclasses
 import math
 
 __all__ = [
+    "BAND_DAMPING_ACCURACY",
+    "BAND_HZ",
     "CONSTRAINT_IMPEDANCE",
     "DISCRETE_ACCURACY",
     "EXPLICIT_ACCURACY",
@@ -70,25 +81,30 @@ __all__ = [
     "sms_equality_name",
 ]
 
+#: Default top of the accuracy band of a formulation [Hz].
+BAND_HZ = 300.0
+#: Relative error of a mode's damping ratio the band allows [-].
+BAND_DAMPING_ACCURACY = 0.2
 #: Named formulations and what they stand for.
 PRESETS = {"fast": "inextensible+relrot+jointdamp"}
 #: Constant impedance (solimp dmin = dmax) of the inextensibility constraints [-].
 CONSTRAINT_IMPEDANCE = 0.999
 #: Automatic timestep of the explicit-stiffness integrators: this share of the stable one.
 STABILITY_SAFETY = 0.85
-#: ... and at most this over omega of radial n = 10: semi-implicit Euler then advances that
-#: mode's phase by (omega h)^2 / 24 = 0.84 % too fast [-].
+#: ... and at most this over the band's top, 2 pi B: semi-implicit Euler then advances a
+#: mode there by (omega h)^2 / 24 = 0.84 % too fast (opposite to ``sms``, which lowers) [-].
 EXPLICIT_ACCURACY = 0.45
 #: Automatic timestep of the ``discrete`` integrator, omega(n = 10) h [-]: its map acts like
 #: backward Euler on the resolved modes (frequency -0.9 %, numerical damping zeta = 10 %).
 DISCRETE_ACCURACY = 0.2
 #: Automatic ``relrot`` scale keeps the rotation group above this multiple of radial n = 10.
 RELROT_GAP = 4.5
-#: Highest radial modal number whose accuracy the formulations are held to [-].
+#: Highest radial modal number whose accuracy the experimental levers are reported at [-].
 MODAL_N_MAX = 10
-#: Automatic ``sms`` cap: the radial modes n <= 10 fall by at most this share [-].
+#: Automatic ``sms`` cap: the modes of every group below the band's top fall by at most
+#: this share [-].
 SMS_ACCURACY = 0.01
-#: ... and the cap is at least this multiple of the highest radial mode held to it [-].
+#: ... and the cap is at least this multiple of the highest mode held to it [-].
 SMS_GAP = 3.0
 #: MuJoCo's smallest and largest constraint impedance (``mjMINIMP``, ``mjMAXIMP``; checked
 #: against mujoco in the tests, so that this layer needs no mujoco import) [-].
@@ -109,6 +125,7 @@ _TOKENS = (
     "jointdamp",
     "sms",
     "sms=F",
+    "band=B",
 )
 
 
@@ -148,6 +165,8 @@ class Formulation:
             tendon t, as an inertia-only equality constraint [-].
         selective_cap: The cap f_c = omega_c / (2 pi) of ``selective_mass``, > 0; None
             picks :func:`selective_cap` [Hz].
+        band: Top of the accuracy band, in (0, 20000] [Hz]: the automatic cap and step
+            keep every mode below it (module docstring).
     """
 
     inextensible: bool = False
@@ -156,9 +175,16 @@ class Formulation:
     joint_damping: bool = False
     selective_mass: bool = False
     selective_cap: float | None = None
+    band: float = BAND_HZ
 
     def __post_init__(self) -> None:
         """Validates the levers."""
+        band = self.band
+        if isinstance(band, bool) or not isinstance(band, int | float):
+            raise ValueError(f"band must be a number of Hz in (0, 20000], got {band!r}.")
+        if not (math.isfinite(band) and 0.0 < band <= 20000.0):
+            raise ValueError(f"band must be in (0, 20000] Hz, got {band!r}.")
+        object.__setattr__(self, "band", float(band))
         value = self.relative_scale
         if value is not None and not (math.isfinite(value) and value >= 1.0):
             raise ValueError(f"relative_scale must be a finite number >= 1, got {value!r}.")
@@ -186,8 +212,8 @@ class Formulation:
 
     @property
     def is_exact(self) -> bool:
-        """Whether no lever is set (the exact model)."""
-        return self == Formulation()
+        """Whether no lever is set (the exact model; the band changes no lever)."""
+        return dataclasses.replace(self, band=BAND_HZ) == Formulation()
 
     @property
     def needs_rotation(self) -> bool:
@@ -222,6 +248,8 @@ class Formulation:
             parts.append(
                 "sms" + ("" if self.selective_cap is None else f"={_text(self.selective_cap)}")
             )
+        if self.band != BAND_HZ:
+            parts.append(f"band={_text(self.band)}")
         return "+".join(parts) or "exact"
 
 
@@ -266,7 +294,7 @@ def parse_formulation(value: str | Formulation) -> Formulation:
     for token in text.split("+"):
         key, sep, arg = token.strip().partition("=")
         known = {"inextensible": "inextensible", "relrot": "relative_rotation"}
-        known |= {"jointdamp": "joint_damping", "sms": "selective_mass"}
+        known |= {"jointdamp": "joint_damping", "sms": "selective_mass", "band": "band"}
         if key not in known:
             raise ValueError(
                 f"unknown formulation lever {token.strip()!r} in {value!r}; valid: 'exact', "
@@ -288,6 +316,10 @@ def parse_formulation(value: str | Formulation) -> Formulation:
             fields["selective_mass"] = True
             if arg:
                 fields["selective_cap"] = _number(token, arg)
+        elif key == "band":
+            if not arg:
+                raise ValueError("formulation lever 'band' needs a number of Hz, e.g. 'band=300'.")
+            fields["band"] = _number(token, arg)
     return Formulation(**fields)
 
 

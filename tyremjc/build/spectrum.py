@@ -363,15 +363,18 @@ def inertia_scale(params: TyreParams, config: TyreModelConfig, f: Formulation) -
 def selective_cap(params: TyreParams, config: TyreModelConfig) -> float:
     """The cap f_c of ``sms``: the configured one, else automatic [Hz].
 
-    Automatic: the lowest cap at which the added inertia lowers no radial mode
-    n <= min(10, m/2) by more than :data:`SMS_ACCURACY` (the other levers of the
-    formulation kept; Bloch, bisection to 1e-6), but at least :data:`SMS_GAP` times the
-    highest of those radial modes, so that the capped groups stay above the radial band
-    (at m = 8 a cap just above it made the drop's peak force 36 % too high). The lowering
-    is about (omega_el(n) / omega_c)^2 / 2, where omega_el(n)^2 is the share of the mode's
-    stiffness carried by the rows: with Table 1 the cap is 1240 Hz for m = 64 to 256
-    (1218 Hz at m = 32; the gap sets it below). It is raised to
-    :func:`selective_cap_floor` where that is higher (m >= 512).
+    Automatic, from the accuracy band (``Formulation.band``, default 300 Hz): the lowest
+    cap at which no mode of the exact model below the band's top, in any group and at any
+    wave number, moves by more than :data:`SMS_ACCURACY` (all levers of the formulation
+    applied, so that the others' own errors count too: ``inextensible`` raises radial n = 1
+    by 0.15 %; Bloch, bisection to 1e-6), but at least :data:`SMS_GAP` times the highest of
+    those modes, so that the capped groups stay well above the band (at m = 8 a cap just
+    above the radial band made the drop's peak force 36 % too high). The lowering is about
+    (omega_el / omega_c)^2 / 2, where omega_el^2 is the share of the mode's stiffness
+    carried by the rows. With Table 1 and the 300 Hz band radial n = 9 (295 Hz) sets it at
+    about 1000 Hz for m = 32 to 128; the gap sets it for m <= 16 and for m >= 256 (795 Hz:
+    there n = 9 lies just above 300 Hz). It is raised to :func:`selective_cap_floor` where
+    that is higher (873 Hz at m = 256, 1887 Hz at m = 512).
 
     Raises:
         ValueError: If the formulation has no ``sms``, or its cap is below the floor.
@@ -401,24 +404,40 @@ def _automatic_cap(params: TyreParams, config: TyreModelConfig) -> float:
     """
     f = config.formulation
     scale = inertia_scale(params, config, f)
-    top = min(MODAL_N_MAX, config.m // 2) + 1
-    k_n, mass_n, _, g_n = _bloch_parts(
-        params, config, dataclasses.replace(f, selective_mass=False), scale
-    )
-    plain = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
-    moving = plain > 0.0  # n = 0, 1 are zero modes without a foundation
+    k_n, mass_n, _, g_n = _bloch_parts(params, config, Formulation(band=f.band), 1.0)
+    exact = _omega(k_n, mass_n, g_n)
+    # The modes held to the band: moving (n = 0, 1 are zero modes without a foundation)
+    # and below its top, in every group; per n the lowest ones (the spectra ascend per n,
+    # and the levers move no mode across the band's).
+    held = (exact > 0.0) & (exact < 2.0 * np.pi * f.band)
+    if not np.any(held):
+        raise ValueError(
+            f"the accuracy band (0-{f.band:g} Hz) holds no mode of this belt: its lowest "
+            f"mode is at {exact[exact > 0].min() / (2 * np.pi):.4g} Hz. Widen the band "
+            "(formulation 'band=B') or give the cap ('sms=F')."
+        )
+    width = exact.shape[1]
 
-    def drop(omega_c: float) -> float:
-        k_n, mass_n, _, g_n = _bloch_parts(params, config, f, scale, omega_c=omega_c)
-        mine = _omega(k_n[:top], mass_n[:top], None if g_n is None else g_n[:top])[:, 0]
-        return float(np.max(1.0 - mine[moving] / plain[moving]))
+    def error(formulation: Formulation, omega_c: float | None = None) -> float:
+        k_n, mass_n, _, g_n = _bloch_parts(params, config, formulation, scale, omega_c=omega_c)
+        mine = _omega(k_n, mass_n, g_n)[:, :width]
+        if mine.shape[1] < width:  # inextensible: the tangential group lies above the band
+            mine = np.pad(mine, ((0, 0), (0, width - mine.shape[1])), constant_values=np.inf)
+        return float(np.max(np.abs(mine[held] / exact[held] - 1.0)))
 
-    lo = hi = SMS_GAP * float(plain[-1])
-    while drop(hi) > SMS_ACCURACY:
+    others = error(dataclasses.replace(f, selective_mass=False))
+    if others >= SMS_ACCURACY:
+        raise ValueError(
+            f"the levers of {f.canonical()!r} other than 'sms' alone move a mode below "
+            f"{f.band:g} Hz by {100 * others:.3g} % (the band allows "
+            f"{100 * SMS_ACCURACY:g} %): give the cap ('sms=F') or drop a lever."
+        )
+    lo = hi = SMS_GAP * float(exact[held].max())
+    while error(f, hi) > SMS_ACCURACY:
         lo, hi = hi, 2.0 * hi
     while hi / lo > 1.0 + 1e-6:
         mid = math.sqrt(lo * hi)
-        lo, hi = (lo, mid) if drop(mid) <= SMS_ACCURACY else (mid, hi)
+        lo, hi = (lo, mid) if error(f, mid) <= SMS_ACCURACY else (mid, hi)
     return hi / (2.0 * np.pi)
 
 
@@ -555,15 +574,15 @@ def timestep(params: TyreParams, config: TyreModelConfig) -> float:
     """Automatic timestep of a formulation (``TyreModelConfig.timestep = None``) [s].
 
     Explicit-stiffness integrators: :data:`STABILITY_SAFETY` x :func:`stable_timestep`,
-    at most :data:`EXPLICIT_ACCURACY` / omega(radial n = 10). ``discrete``:
-    :data:`DISCRETE_ACCURACY` / omega(radial n = 10). With contact, at most half the tread
-    contact time constant.
+    at most :data:`EXPLICIT_ACCURACY` / (2 pi B), B the accuracy band's top
+    (``Formulation.band``). ``discrete``: :data:`DISCRETE_ACCURACY` / omega(radial
+    n = 10). With contact, at most half the tread contact time constant.
     """
-    w10 = _omega_10(params, config)
     if config.integrator is Integrator.DISCRETE:
-        h = DISCRETE_ACCURACY / w10
+        h = DISCRETE_ACCURACY / _omega_10(params, config)
     else:
-        h = min(STABILITY_SAFETY * stable_timestep(params, config), EXPLICIT_ACCURACY / w10)
+        top = 2.0 * np.pi * config.formulation.band
+        h = min(STABILITY_SAFETY * stable_timestep(params, config), EXPLICIT_ACCURACY / top)
     if config.contact:
         h = min(h, 0.5 * config.tread.timeconst)
     return h

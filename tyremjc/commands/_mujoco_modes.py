@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 
+from tyremjc.analysis import band
 from tyremjc.analysis import modal
 from tyremjc.analysis import spinning
 from tyremjc.analysis.spinning import SpinState
@@ -43,6 +44,8 @@ def run(
         scene=False,
         formulation=args.formulation,
         pretension=config_pretension(args),
+        damping=args.damping,
+        sidewall_damping=args.sidewall_damping,
     )
     with mujoco_build_errors():
         model = build_model(params, config)
@@ -55,6 +58,9 @@ def run(
     }
     if method == "transition":
         info["solver"] = solver
+    if not config.formulation.is_exact:
+        with mujoco_build_errors():
+            info["band"] = band.band_accuracy(params, config)
     return result.table, info
 
 

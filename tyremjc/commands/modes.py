@@ -153,6 +153,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "(docs/performance.md, e.g. sms; default exact); the inverse method refuses those "
         "with constraints",
     )
+    p.add_argument(
+        "--damping",
+        type=float,
+        default=0.0,
+        help="transition, inverse: stiffness-proportional damping beta [s] (default 0; the "
+        "simulations use 2e-6)",
+    )
+    p.add_argument(
+        "--sidewall-damping",
+        type=float,
+        default=0.0,
+        help="transition, inverse: sidewall damping [N s/m^2] (default 0; the simulations "
+        "use 2000)",
+    )
     speed = p.add_mutually_exclusive_group()
     speed.add_argument(
         "--speed-kmh",
@@ -249,14 +263,21 @@ def run(args: argparse.Namespace) -> int:
     spin = _spin(args, params)
     if spin > 0:
         return _run_spinning(args, params, belt, m, spin)
+    if args.method == "fe" and (args.damping or args.sidewall_damping):
+        raise ValueError(
+            "--damping and --sidewall-damping are MuJoCo model options: use --method "
+            "transition or inverse (the finite-element belt of --method fe is undamped)."
+        )
     result = _run_method(args, params, belt, m)
+    info = dict(result.info)
+    accuracy = info.pop("band", None)
     table = result.table
     records = table.to_records()
     for rec, shape in zip(records, table.shape_names, strict=True):
         rec["shape"] = str(shape)  # torsion, breathing, translation, bending, ...
     if args.json:
         out: dict[str, Any] = {"belt": belt.value, "m": m, "method": args.method}
-        out.update(result.info)
+        out.update(info)
         out["grouping"] = table.grouping.value
         out["doubling_ok"] = table.doubling_ok
         out["spin_rad_s"] = 0.0
@@ -266,9 +287,12 @@ def run(args: argparse.Namespace) -> int:
             rec["freq_fixed_hz"] = rec["freq_hz"]
             rec["direction"] = "none"
         out["modes"] = records
+        if accuracy is not None:
+            out["band"] = accuracy.summary()
+            out["band_modes"] = [x.to_dict() for x in accuracy.modes]
         print_json(out)
         return 0
-    details = " ".join(f"{k}={v}" for k, v in result.info.items())
+    details = " ".join(f"{k}={v}" for k, v in info.items())
     print(
         f"Belt modes: belt={belt.value} m={m} method={args.method} {details} "
         f"({len(records)} of {belt.dofs_per_node * m} modes)"
@@ -289,4 +313,62 @@ def run(args: argparse.Namespace) -> int:
     errors = table.doubling_errors()
     if errors:
         print(f"warning: mode doubling (eq. 8) violated: {'; '.join(errors)}")
+    if accuracy is not None:
+        _print_band(accuracy)
     return 0
+
+
+def _pct(value: float | None, width: int) -> str:
+    return f"{'-':>{width}}" if value is None else f"{100 * value:>{width - 1}.3f}%"
+
+
+def _print_band(acc: Any) -> None:
+    """The per-mode errors against the exact model and the band's verdict."""
+    print()
+    print(
+        f"Against the exact model (mjd_transitionFD of both, paired by n and group; step "
+        f"{acc.timestep:.4g} s vs {acc.exact_timestep:.4g} s). 'error' is the formulation's, "
+        "'+step' adds semi-implicit Euler's phase at its step."
+    )
+    print(
+        f"{'n':>4}  {'group':<10} {'exact [Hz]':>11} {'model [Hz]':>11} {'error':>9} "
+        f"{'+step':>9} {'zeta exact':>10} {'zeta':>8} {'zeta err':>9}  band"
+    )
+    above = 0
+    for x in acc.modes:
+        if not x.in_band:
+            above += 1
+            if above > 12:
+                continue
+        zeta = "-" if x.model_damping_ratio is None else f"{x.model_damping_ratio:.4f}"
+        print(
+            f"{x.n:>4}  {x.group:<10} {x.exact_hz:>11.2f} {_fmt(x.model_hz, '.2f', 11)} "
+            f"{_pct(x.freq_error, 9)} {_pct(x.step_freq_error, 9)} "
+            f"{x.exact_damping_ratio:>10.4f} {zeta:>8} {_pct(x.damping_error, 9)}  "
+            f"{'in' if x.in_band else 'above'}"
+        )
+    if above > 12:
+        print(f"  ... {above - 12} more modes above the band; by group:")
+    for group, e in acc.outside().items():
+        moved = ""
+        if "model_min_hz" in e:
+            moved = (
+                f" -> {e['model_min_hz']:.0f}-{e['model_max_hz']:.0f} Hz "
+                f"({100 * e['freq_error_min']:+.1f} to {100 * e['freq_error_max']:+.1f} %)"
+            )
+        print(
+            f"  {group}: {int(e['count'])} modes at {e['exact_min_hz']:.0f}-"
+            f"{e['exact_max_hz']:.0f} Hz{moved}"
+        )
+    verdict = "holds" if acc.ok else "DOES NOT HOLD"
+    damping = acc.max_damping_error
+    print(
+        f"band 0-{acc.band_hz:g} Hz {verdict}: largest frequency error "
+        f"{100 * acc.max_freq_error:.3f} % (1 % allowed; with the step "
+        f"{100 * acc.max_step_freq_error:.3f} %), largest damping-ratio error "
+        + (
+            "- (undamped: try --damping 2e-6 --sidewall-damping 2000)"
+            if damping == 0
+            else f"{100 * damping:.2f} % (20 % allowed)"
+        )
+    )
