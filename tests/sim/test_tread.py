@@ -9,11 +9,12 @@ import pytest
 from tyremjc.build.config import TreadParams
 from tyremjc.build.scene import Cleat
 from tyremjc.build.scene import Floor
+from tyremjc.build.scene import RoadProfile
 from tyremjc.build.scene import Scene
 from tyremjc.params import TyreParams
 from tyremjc.sim import rolling
+from tyremjc.sim.ground import Ground
 from tyremjc.sim.tread import BrushTread
-from tyremjc.sim.tread import Ground
 from tyremjc.sim.tread import brush_slip_stiffness
 
 
@@ -103,3 +104,32 @@ def test_bad_tread_parameters_name_the_field():
         TreadParams(brush_samples=0)
     with pytest.raises(ValueError, match=r"brush_radial_damping must be in \[0, inf\)"):
         TreadParams(brush_radial_damping=-1.0)
+
+
+@pytest.mark.parametrize("psi", [0.0, -0.5 * np.pi])  # patch inside the run / across node 0
+def test_sampled_elements_agree_with_sampling_every_element(params, psi):
+    # The tread samples only the elements that can touch (a bound from the node heights).
+    # A road profile far away (at its ends it is held at height 0: a floor here) but 1 m
+    # high makes every element a candidate, and takes the general road path: the forces
+    # and the brush state must be those of the flat-floor path on the few elements.
+    far = RoadProfile(heights=(0.0, 1.0), x_start=50.0, spacing=1.0)
+    model, flat = _tread(params, scene=Scene(ground=(Floor(),)))
+    _, every = _tread(params, scene=Scene(ground=(Floor(), far)))
+    data = mujoco.MjData(model)
+    data.qpos[model.joint("rim_vertical").qposadr[0]] = -0.006
+    data.qpos[model.joint("rim_spin").qposadr[0]] = psi
+    data.qvel[model.joint("rim_road").dofadr[0]] = 3.0  # the bristles deflect and slide
+    data.qvel[model.joint("rim_spin").dofadr[0]] = -5.0
+    for step in range(3):
+        data.qpos[model.joint("rim_road").qposadr[0]] = 3e-3 * step
+        q_flat = flat.forces(model, data, 1e-4)
+        q_every = every.forces(model, data, 1e-4)
+        np.testing.assert_allclose(q_flat, q_every, rtol=0, atol=1e-12 * np.abs(q_flat).max())
+        for name in ("anchor", "normal_force", "tangential_force", "in_contact", "sliding"):
+            np.testing.assert_allclose(
+                getattr(flat.state, name), getattr(every.state, name), atol=1e-12, err_msg=name
+            )
+        assert flat.state.dissipation == pytest.approx(every.state.dissipation, rel=1e-10)
+    assert flat.state.in_contact.sum() > 10 and flat.state.sliding.any()
+    assert np.isfinite(every.last_x).all()  # every sample was evaluated
+    assert np.isnan(flat.last_x).sum() > 0.7 * flat.last_x.size  # most were skipped

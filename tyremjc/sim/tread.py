@@ -43,6 +43,17 @@ tread's own frequency on a node mass (about 3.7e3 rad/s at m = 64) inside the ex
 limit of the ``sms`` step. Geometry and kinematics are computed from ``qpos`` and ``qvel``
 in NumPy (no MuJoCo call), for the ``roll`` rim mount (road slide, vertical slide, spin
 hinge) with the wheel in the x-z plane.
+
+Only the elements that can touch are sampled. A sample lies at most
+:math:`|w| \le l\,\xi(1-\xi)\max|\alpha| \le \pi l/4` from its chord, so at least
+:math:`\min(z_i, z_j) - \pi l/4` high; every road element lies below a height
+:math:`z_\mathrm{top}`, at a distance of at least :math:`(z - z_\mathrm{top})/f` above it
+(f = 1 for the floor, cleats and the drum, :math:`\sqrt{1 + s^2}` for a road profile of
+largest slope s). An element whose lower node is too high to come within r plus
+:math:`f \pi l/4` of the road cannot touch and is skipped (a bound, not a heuristic: the
+forces equal those of sampling every element). The sample quantities come from one small
+matrix product of per-element columns, the loads' per-element sums from another, their
+assembly onto the DOFs from one ``bincount``.
 """
 
 from __future__ import annotations
@@ -52,15 +63,13 @@ import math
 
 import mujoco
 import numpy as np
+from numpy.lib.stride_tricks import as_strided
 
 from tyremjc import _naming as names
 from tyremjc.build.config import TreadParams
-from tyremjc.build.scene import Cleat
-from tyremjc.build.scene import Drum
-from tyremjc.build.scene import Floor
-from tyremjc.build.scene import RoadProfile
 from tyremjc.build.scene import Scene
 from tyremjc.params import TyreParams
+from tyremjc.sim.ground import Ground
 
 __all__ = ["BrushTread", "Ground", "TreadState", "brush_slip_stiffness"]
 
@@ -73,85 +82,6 @@ def brush_slip_stiffness(tread: TreadParams, contact_length: float) -> float:
     model, small slip, no sliding). The flexible carcass lowers it.
     """
     return 0.5 * tread.brush_tangential_stiffness * contact_length**2
-
-
-class Ground:
-    """Signed distance to the road of a scene, in the x-z plane (floor, cleats, profile, drum).
-
-    Args:
-        scene: The scene; its floor, cleats, road profiles and drum make the road.
-
-    Attributes:
-        drum: The scene's drum (its surface moves), or None.
-    """
-
-    def __init__(self, scene: Scene | None):
-        """Reads the road elements of ``scene``."""
-        ground = scene.ground if scene is not None else (Floor(),)
-        self._floor = any(isinstance(e, Floor) for e in ground)
-        self._cleats = [e for e in ground if isinstance(e, Cleat)]
-        self._profiles = [e for e in ground if isinstance(e, RoadProfile)]
-        self.drum: Drum | None = next((e for e in ground if isinstance(e, Drum)), None)
-        if not (self._floor or self._cleats or self._profiles or self.drum):
-            raise ValueError("the scene has no road: add a Floor, Cleat, RoadProfile or Drum.")
-
-    def distance(self, x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Signed distance of points to the road, and the road's outward unit normal.
-
-        Args:
-            x: Point coordinates along the road, shape (k,) [m].
-            z: Point heights, shape (k,) [m].
-
-        Returns:
-            (distance (k,) [m], normal x (k,), normal z (k,)): the nearest road element's.
-        """
-        best = np.full(x.shape, np.inf)
-        nx = np.zeros(x.shape)
-        nz = np.ones(x.shape)
-
-        def take(d: np.ndarray, gx: np.ndarray, gz: np.ndarray) -> None:
-            closer = d < best
-            best[closer] = d[closer]
-            nx[closer] = gx[closer]
-            nz[closer] = gz[closer]
-
-        if self._floor:
-            take(z.copy(), np.zeros(x.shape), np.ones(x.shape))
-        for c in self._cleats:
-            if c.shape == "box":
-                # Rectangle [xc - L/2, xc + L/2] x [-inf, H] (a block on the floor).
-                half = 0.5 * c.length
-                qx = np.abs(x - c.x) - half
-                qz = z - c.height
-                out_x, out_z = np.maximum(qx, 0.0), np.maximum(qz, 0.0)
-                outside = np.hypot(out_x, out_z)
-                inside = np.minimum(np.maximum(qx, qz), 0.0)
-                d = outside + inside
-                sx = np.sign(x - c.x)
-                # Normal: of the nearest feature (edge, corner or face).
-                gx = np.where(outside > 0, sx * out_x / np.maximum(outside, 1e-300), 0.0)
-                gz = np.where(outside > 0, out_z / np.maximum(outside, 1e-300), 1.0)
-                face_x = (outside <= 0) & (qx > qz)
-                gx = np.where(face_x, sx, gx)
-                gz = np.where(face_x, 0.0, gz)
-                take(d, gx, gz)
-            else:
-                r = c.cylinder_radius
-                cz = c.height - r
-                dx, dz = x - c.x, z - cz
-                rho = np.maximum(np.hypot(dx, dz), 1e-300)
-                take(rho - r, dx / rho, dz / rho)
-        for p in self._profiles:
-            zg = p.surface_height(x)
-            slope = (p.surface_height(x + 1e-4) - p.surface_height(x - 1e-4)) / 2e-4
-            norm = np.sqrt(1.0 + slope * slope)
-            take((z - zg) / norm, -slope / norm, 1.0 / norm)
-        if self.drum is not None:
-            cz = -self.drum.radius
-            dx, dz = x - self.drum.x, z - cz
-            rho = np.maximum(np.hypot(dx, dz), 1e-300)
-            take(rho - self.drum.radius, dx / rho, dz / rho)
-        return best, nx, nz
 
 
 @dataclasses.dataclass
@@ -178,8 +108,17 @@ class TreadState:
     dissipation: float = 0.0
 
 
+# Rows of the complex node buffer (BrushTread._buf), points x + i z: position, velocity, radial
+# unit vector, position relative to the rim centre, the section's unit tangent turned by
+# -90 degrees (beams: e_r e^{i rotation}), and the section rotation rate (real part).
+_POS, _VEL, _ER, _REL, _TU, _TURN = range(6)
+
+
 class BrushTread:
     """The brush tread of a model on the ``roll`` mount: computes its generalised forces.
+
+    Points and vectors of the x-z plane are complex numbers x + i z internally (a rotation
+    is one product); the outward chord normal of a chord direction c is n = -i c.
 
     Args:
         model: A compiled model on the ``roll`` mount (beam or truss belt, m nodes).
@@ -188,6 +127,11 @@ class BrushTread:
         dofs_per_node: 2 (truss) or 3 (beams) [-].
         tread: The tread's brush parameters and friction.
         scene: The road (floor, cleats, profiles, drum).
+
+    Attributes:
+        state: The brush state (:class:`TreadState`); its arrays are rows of internal
+            buffers (a state assigned from outside is copied into them at the next call).
+        last_fx: Road force on the tyre along x at the last step [N]; last_fz: along z [N].
     """
 
     def __init__(
@@ -199,44 +143,74 @@ class BrushTread:
         tread: TreadParams,
         scene: Scene | None,
     ):
-        """Looks up the joint addresses and precomputes the sample weights."""
+        """Looks up the joint addresses and precomputes the sample weights and indices."""
         self.m, self.a, self.tread = m, dofs_per_node, tread
         self.radius = params.radius
         self.ground = Ground(scene)
         joint = model.joint
-        self._road = (
-            int(joint(names.RIM_ROAD_JOINT).qposadr[0]),
-            int(joint(names.RIM_ROAD_JOINT).dofadr[0]),
-        )
-        self._vert = (
-            int(joint(names.RIM_VERTICAL_JOINT).qposadr[0]),
-            int(joint(names.RIM_VERTICAL_JOINT).dofadr[0]),
-        )
-        self._spin = (
-            int(joint(names.RIM_SPIN_JOINT).qposadr[0]),
-            int(joint(names.RIM_SPIN_JOINT).dofadr[0]),
+
+        self._road, self._vert, self._spin = (
+            (int(joint(n).qposadr[0]), int(joint(n).dofadr[0]))
+            for n in (names.RIM_ROAD_JOINT, names.RIM_VERTICAL_JOINT, names.RIM_SPIN_JOINT)
         )
         kinds = ("radial", "tangential", "rotation")[:dofs_per_node]
+        # (kind, node) addresses; when the nodes' joints are consecutive (as built), the node
+        # coordinates are read as views of qpos / qvel instead of gathered.
         self._qadr = np.array(
-            [[joint(names.node_joint_name(i, k)).qposadr[0] for k in kinds] for i in range(m)]
+            [[joint(names.node_joint_name(i, k)).qposadr[0] for i in range(m)] for k in kinds]
         )
         self._dadr = np.array(
-            [[joint(names.node_joint_name(i, k)).dofadr[0] for k in kinds] for i in range(m)]
+            [[joint(names.node_joint_name(i, k)).dofadr[0] for i in range(m)] for k in kinds]
         )
+        self._qblock = _block(self._qadr)
+        self._dblock = _block(self._dadr)
         self._x0 = float(model.body(names.RIM).pos[0])
         self._z0 = float(model.body(names.RIM).pos[2])
+        self._drum = None
         if self.ground.drum is not None:
             self._drum = int(joint(names.DRUM_JOINT).dofadr[0])
+        self.nv = model.nv
         self.theta = 2.0 * np.pi * np.arange(m) / m
-        s = tread.brush_samples
+        self._cis = np.exp(1j * self.theta)
+        s = self._s = tread.brush_samples
         xi = (np.arange(s) + 0.5) / s
-        self.xi = np.tile(xi, m)  # (m s,)
+        self.xi = np.tile(xi, m)  # (m s,), element-major
         self.element = np.repeat(np.arange(m), s)
-        self.last_x = np.zeros(m * s)  # sample positions along the road at the last step [m]
-        self.last_fx = 0.0  # road force on the tyre along x at the last step [N]
-        self.last_fz = 0.0  # ... and along z [N]
-        self.last_points = np.zeros((0, 2))  # the sampled points at the last step [m]
-        self.last_forces = np.zeros((0, 2))  # their road forces (x, z) [N]
+        nodes = np.arange(m)
+        self._nxt = np.roll(nodes, -1)
+        self._prv = np.roll(nodes, 1)
+        # Flat sample index of (k, e) (samples of one element are contiguous).
+        self._sample_index = np.arange(m * s).reshape(m, s).T.copy()  # (s, m)
+        self._w_geo, self._w_sum = _weights(xi, beam=dofs_per_node == 3)
+        # DOF of the (real, imaginary) parts of each generalised-force row at the ends
+        # (i, j) of element e, (m, rows, 2, 2): radial + i tangential, road + i vertical,
+        # (dropped) + i the nodal forces' moment about the centre, (beams) hinge + i spin.
+        ends = np.stack([nodes, self._nxt], axis=1)  # (m, 2)
+        index = np.empty((m, 4 if dofs_per_node == 3 else 3, 2, 2), dtype=np.intp)
+        index[:, 0, :, 0] = self._dadr[0][ends]
+        index[:, 0, :, 1] = self._dadr[1][ends]
+        index[:, 1, :, 0] = self._road[1]
+        index[:, 1, :, 1] = self._vert[1]
+        index[:, 2:, :, 1] = self._spin[1]
+        index[:, 2, :, 0] = self.nv  # a slot past the DOFs, dropped
+        if dofs_per_node == 3:
+            index[:, 3, :, 0] = self._dadr[2][ends]
+        self._gen_index = index.reshape(m, -1)
+        # The node height below which an element may touch (its samples lie at most
+        # pi l / 4 below the lower node): max(road top + f (tread depth)), plus f_max pi l / 4.
+        self._reach_z = self.ground.reach_height(tread.radius)
+        self._reach_l = 0.25 * np.pi * max(f for _, f in self.ground._tops)
+        # Node kinematics (rows _POS, _VEL, ...), node 0 repeated at the end; its view by
+        # element ends (rows, 2, m): [:, 0, e] is node e, [:, 1, e] node e + 1.
+        self._buf = np.zeros((6, m + 1), dtype=complex)
+        row, col = self._buf.strides
+        self._ends = as_strided(self._buf, (6, 2, m), (row, col, col), writeable=False)
+        self.last_fx = self.last_fz = 0.0
+        self._last: tuple | None = None
+        # The state's arrays are rows of two buffers, written with one scatter each:
+        # (tangential force, normal force, scratch, anchor) and (in contact, sliding).
+        self._state_f = np.zeros((4, m * s))
+        self._state_b = np.zeros((2, m * s), dtype=bool)
         self.state = TreadState(
             anchor=np.zeros(m * s),
             in_contact=np.zeros(m * s, dtype=bool),
@@ -244,227 +218,374 @@ class BrushTread:
             tangential_force=np.zeros(m * s),
             sliding=np.zeros(m * s, dtype=bool),
         )
+        self._bound: TreadState | None = None
+        self._bind()
 
-    # ------------------------------------------------------------------ kinematics
+    def _bind(self) -> TreadState:
+        """Makes the arrays of ``self.state`` (set from outside, e.g. restored) buffer rows."""
+        st = self.state
+        f, b = self._state_f, self._state_b
+        f[0], f[1], f[3] = st.tangential_force, st.normal_force, st.anchor
+        b[0], b[1] = st.in_contact, st.sliding
+        st.tangential_force, st.normal_force, st.anchor = f[0], f[1], f[3]
+        st.in_contact, st.sliding = b[0], b[1]
+        self._bound = st
+        return st
+
+    def _node_coordinates(
+        self, x: np.ndarray, block: tuple[int, int] | None, adr: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Radial + i tangential coordinates (m,) and the rotations (m,) (None: truss)."""
+        a = self.a
+        if block is not None:
+            node = x[block[0] : block[1]].reshape(self.m, a)
+            return node[:, :2].view(complex)[:, 0], node[:, 2] if a == 3 else None
+        q = x[adr]
+        return q[0] + 1j * q[1], q[2] if a == 3 else None
+
+    def _kinematics(self, qpos: np.ndarray, qvel: np.ndarray) -> complex:
+        """Fills the node buffer from the state; returns the rim centre x + i z [m]."""
+        m = self.m
+        buf = self._buf[:, :m]
+        centre = complex(self._x0 + qpos[self._road[0]], self._z0 + qpos[self._vert[0]])
+        psi = float(qpos[self._spin[0]])
+        wpsi = float(qvel[self._spin[1]])
+        q, q_rot = self._node_coordinates(qpos, self._qblock, self._qadr)
+        v, v_rot = self._node_coordinates(qvel, self._dblock, self._dadr)
+        er, rel, vel, tu = buf[_ER], buf[_REL], buf[_VEL], buf[_TU]
+        np.multiply(self._cis, complex(math.cos(psi), math.sin(psi)), out=er)
+        np.add(q, self.radius, out=rel)
+        rel *= er  # (R + q_r) e_r + q_t e_t, e_t = i e_r
+        np.add(rel, centre, out=buf[_POS])
+        np.multiply(rel, 1j * wpsi, out=vel)
+        vel += v * er
+        vel += complex(qvel[self._road[1]], qvel[self._vert[1]])
+        if q_rot is not None:
+            np.multiply(q_rot, 1j, out=tu)
+            np.exp(tu, out=tu)
+            tu *= er
+            np.add(v_rot, wpsi, out=buf[_TURN].real)  # absolute rotation rate of the sections
+        else:
+            # Truss: the tangent at a node is the mean of its two chords' directions.
+            np.exp(1j * (self._truss_tangent() - 0.5 * np.pi), out=tu)
+        self._buf[:, m] = self._buf[:, 0]
+        return centre
+
+    def _truss_tangent(self) -> np.ndarray:
+        """Tangent angles of a truss belt's nodes: the mean of their chords' directions."""
+        pos = self._buf[_POS, : self.m]
+        chord_angle = np.angle(pos[self._nxt] - pos)
+        return chord_angle + 0.5 * _wrap(chord_angle[self._prv] - chord_angle)
 
     def nodes(self, qpos: np.ndarray, qvel: np.ndarray) -> dict[str, np.ndarray]:
-        """Node positions, velocities and section tangent angles in the x-z plane."""
-        cx = self._x0 + qpos[self._road[0]]
-        cz = self._z0 + qpos[self._vert[0]]
-        psi = qpos[self._spin[0]]
-        vcx, vcz, wpsi = qvel[self._road[1]], qvel[self._vert[1]], qvel[self._spin[1]]
-        q = qpos[self._qadr]
-        v = qvel[self._dadr]
-        ang = self.theta + psi
-        er = np.stack([np.cos(ang), np.sin(ang)], axis=1)
-        et = np.stack([-np.sin(ang), np.cos(ang)], axis=1)
-        rel = (self.radius + q[:, :1]) * er + q[:, 1:2] * et
-        pos = np.array([cx, cz]) + rel
-        vel = (
-            np.array([vcx, vcz])
-            + wpsi * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
-            + v[:, :1] * er
-            + v[:, 1:2] * et
-        )
+        """Node positions, velocities and section tangent angles in the x-z plane.
+
+        Returns:
+            ``pos``, ``vel``, ``er`` (radial unit vectors), ``et`` (tangential), ``rel``
+            (positions relative to the rim centre), all (m, 2); ``tangent`` and ``turn``
+            (section tangent angle [rad] and its rate [rad/s], (m,); None on a truss belt),
+            ``centre`` (2,) [m].
+        """
+        centre = self._kinematics(qpos, qvel)
+        buf = self._buf[:, : self.m]
+        tangent = turn = None
         if self.a == 3:
-            tangent = ang + 0.5 * np.pi + q[:, 2]
-            turn = wpsi + v[:, 2]  # absolute rotation rate of the sections [rad/s]
-        else:
-            tangent = turn = None
+            q_rot = self._node_coordinates(qpos, self._qblock, self._qadr)[1]
+            tangent = self.theta + float(qpos[self._spin[0]]) + 0.5 * np.pi + q_rot
+            turn = buf[_TURN].real.copy()
         return {
-            "pos": pos,
-            "vel": vel,
-            "er": er,
-            "et": et,
-            "rel": rel,
+            "pos": _xz(buf[_POS]),
+            "vel": _xz(buf[_VEL]),
+            "er": _xz(buf[_ER]),
+            "et": _xz(1j * buf[_ER]),
+            "rel": _xz(buf[_REL]),
             "tangent": tangent,
             "turn": turn,
-            "centre": np.array([cx, cz]),
+            "centre": np.array([centre.real, centre.imag]),
         }
 
-    # ------------------------------------------------------------------ forces
+    @property
+    def last_x(self) -> np.ndarray:
+        """Positions along the road of the samples evaluated at the last step, (m s,) [m].
+
+        NaN for the samples not evaluated (their elements could not touch).
+        """
+        x = np.full(self.m * self._s, np.nan)
+        if self._last is not None:
+            x[self._last[0]] = self._last[1]
+        return x
+
+    @property
+    def contact_length(self) -> float:
+        """Extent along the road of the samples touching at the last step [m] (0 if none)."""
+        px = self._last[1][self._state_b[0][self._last[0]]] if self._last else np.zeros(1)
+        return float(px.max() - px.min()) if px.size else 0.0
+
+    @property
+    def last_points(self) -> np.ndarray:
+        """Contact points (x, z) of the samples evaluated at the last step, (k, 2) [m]."""
+        if self._last is None:
+            return np.zeros((0, 2))
+        _, px, pz, d, t, _ = self._last
+        contact = px + 1j * pz - d * 1j * t  # p - d g, the road normal g = i t
+        return _xz(np.broadcast_to(contact, px.shape).T.ravel())
+
+    @property
+    def last_forces(self) -> np.ndarray:
+        """Road forces (x, z) of the samples evaluated at the last step, (k, 2) [N]."""
+        if self._last is None:
+            return np.zeros((0, 2))
+        samples, px, _, _, t, st = self._last
+        f = t * (st.tangential_force[samples] + 1j * st.normal_force[samples])
+        return _xz(np.broadcast_to(f, px.shape).T.ravel())
+
+    def _clear(self) -> np.ndarray:
+        """No element near the road: no force, every bristle released."""
+        (self.state if self.state is self._bound else self._bind()).dissipation = 0.0
+        self._state_f[:3] = 0.0
+        self._state_b.fill(False)
+        self.last_fx = self.last_fz = 0.0
+        self._last = None
+        return np.zeros(self.nv)
 
     def forces(self, model: mujoco.MjModel, data: mujoco.MjData, dt: float) -> np.ndarray:
         """Generalised forces of the tread on every DOF for the state in ``data``, (nv,).
 
         Updates the brush state (anchors, contact, forces) for a step of ``dt`` [s]. Only
-        the elements with a node within a chord length of the road are sampled.
+        the elements that can touch the road are sampled (the bound of the module
+        docstring). Arrays over samples are (s, e): sample k of the e-th sampled element.
         """
-        m, tread = self.m, self.tread
-        node = self.nodes(data.qpos, data.qvel)
-        pos, vel = node["pos"], node["vel"]
-        nxt = np.roll(np.arange(m), -1)
-        chord = pos[nxt] - pos  # (m, 2), element e from node e to e + 1
-        length = np.hypot(chord[:, 0], chord[:, 1])
-        node_d, _, _ = self.ground.distance(pos[:, 0], pos[:, 1])
-        near = np.minimum(node_d, node_d[nxt]) < tread.radius + length
-        st = self.state
-        self.last_fx = self.last_fz = 0.0
-        st.dissipation = 0.0
-        q = np.zeros(model.nv)
-        if not np.any(near):
-            st.in_contact[:] = False
-            st.normal_force[:] = 0.0
-            st.tangential_force[:] = 0.0
-            st.sliding[:] = False
-            return q
-        c = chord / length[:, None]
-        n = np.stack([c[:, 1], -c[:, 0]], axis=1)  # outward for counter-clockwise nodes
-        chord_angle = np.arctan2(c[:, 1], c[:, 0])
-        if node["tangent"] is not None:
-            t_i = node["tangent"]
+        tread, ground = self.tread, self.ground
+        self._kinematics(data.qpos, data.qvel)
+        ends = self._ends
+        chord_all = ends[_POS, 1] - ends[_POS, 0]
+        le_all = np.abs(chord_all)
+        z = ends[_POS].imag
+        low = np.minimum(z[0], z[1])
+        low -= self._reach_l * le_all
+        el = (low < self._reach_z).nonzero()[0]
+        n_el = el.size
+        if n_el == 0:
+            return self._clear()
+        s = self._s
+        first = int(el[0])
+        if int(el[-1]) - first == n_el - 1:  # a run of elements: slices, no gathers
+            pick = slice(first, first + n_el)
+            samples = slice(first * s, (first + n_el) * s)
         else:
-            # Truss: the tangent at a node is the mean of its two chords' directions.
-            t_i = chord_angle + 0.5 * _wrap(np.roll(chord_angle, 1) - chord_angle)
-        t_j = t_i[nxt]
-        alpha_i = _wrap(chord_angle - t_i)  # angle from chord towards n (n is c turned -90)
-        alpha_j = _wrap(chord_angle - t_j)
-        samples = np.flatnonzero(near[self.element])
-        i = self.element[samples]
-        j = nxt[i]
-        xi = self.xi[samples]
-        le = length[i]
-        w = le * (xi * (1 - xi) ** 2 * alpha_i[i] - xi**2 * (1 - xi) * alpha_j[i])
-        p = pos[i] + (xi * le)[:, None] * c[i] + w[:, None] * n[i]
-        d, gx, gz = self.ground.distance(p[:, 0], p[:, 1])
-        depth = tread.radius - d
+            pick = el
+            samples = self._sample_index[:, el]
+        g = ends[:, :, pick]  # (rows, 2 ends, e)
+        chord = chord_all[pick]
+        le = le_all[pick]
+        c = chord / le  # chord unit vector; the outward normal n = -i c
+        c_conj = c.conjugate()
+        # The section angles from the chord, towards n: angle(-i chord conj(tu)), (2, e).
+        turned = chord * g[_TU].conjugate()
+        alpha = np.arctan2(-turned.real, turned.imag)
+        # The element columns of W_geo (see _weights), complex (e, 13).
+        x = np.empty((n_el, 13), dtype=complex)
+        x[:, 0] = g[_POS, 0]
+        x[:, 1] = chord
+        np.multiply(alpha, chord, out=x[:, 2:4].T)
+        vel_c = g[_VEL] * c_conj  # v.c - i v.n at the ends
+        np.multiply(vel_c.real, c, out=x[:, 4:6].T)
+        turn_l = vel_c.imag[1] - vel_c.imag[0]  # the chord's rotation rate times l
+        np.multiply(alpha, turn_l * c, out=x[:, 6:8].T)
+        ic = 1j * c
+        np.multiply(vel_c.imag, ic, out=x[:, 8:10].T)
+        np.multiply(g[_TURN].real * le, ic, out=x[:, 10:12].T)
+        np.multiply(le, 1.0 / s, out=x[:, 12].real)
+        np.divide(turn_l, le, out=x[:, 12].imag)
+        # One product gives every sample quantity as a contiguous (s, e) block.
+        px, pz, vx, vz, share, chord_turn = (self._w_geo @ x.view(float).T).reshape(6, s, n_el)
         # The force acts where the tread meets the road, a distance d from the centreline
-        # along the road normal. Its velocity is the one the generalised forces are
-        # work-conjugate to (so damping always dissipates, and the tread's power is
-        # exact): the consistent interpolation of the nodes' velocities and the sections'
-        # rotation rates, plus the element's rotation times the offset from the chord point.
-        contact = p - d[:, None] * np.stack([gx, gz], axis=1)
-        offset = contact - (pos[i] + (xi * le)[:, None] * c[i])
-        n1, n3, h1, h3 = self._weights(xi, le)
-        ci, ni = c[i], n[i]
-        v_c = np.sum(((1 - xi)[:, None] * vel[i] + xi[:, None] * vel[j]) * ci, axis=1)
-        v_n = np.sum((n1[:, None] * vel[i] + n3[:, None] * vel[j]) * ni, axis=1)
-        if node["turn"] is not None:
-            v_n = v_n + h1 * node["turn"][i] + h3 * node["turn"][j]
-        chord_turn = np.sum((vel[i] - vel[j]) * ni, axis=1) / le
-        vp = (
-            v_c[:, None] * ci
-            + v_n[:, None] * ni
-            + chord_turn[:, None] * np.stack([-offset[:, 1], offset[:, 0]], axis=1)
-        )
-        share = le / tread.brush_samples
-        touch = depth > 0
-        # Road velocity at the sample (a drum's surface moves).
-        road_vx = road_vz = 0.0
-        if self.ground.drum is not None:
-            omega_d = data.qvel[self._drum]  # about -y: counter-clockwise in x-z
-            road_vx = -omega_d * (contact[:, 1] + self.ground.drum.radius)
-            road_vz = omega_d * (contact[:, 0] - self.ground.drum.x)
-        rel_vx, rel_vz = vp[:, 0] - road_vx, vp[:, 1] - road_vz
-        vn = rel_vx * gx + rel_vz * gz  # normal (outward) velocity: penetration rate is -vn
-        tx, tz = gz, -gx  # road tangent (+x on a flat road)
-        vt = rel_vx * tx + rel_vz * tz
-        fn = np.maximum(
-            (tread.brush_radial_stiffness * depth - tread.brush_radial_damping * vn) * share, 0.0
-        )
-        fn = np.where(touch, fn, 0.0)
-        # Bristle roots: the contact point's road coordinate along the tangent.
-        s_road = contact[:, 0] * tx + contact[:, 1] * tz
-        anchor = st.anchor[samples]
-        was = st.in_contact[samples]
-        anchor = np.where(touch & ~was, s_road, anchor)
-        if self.ground.drum is not None:  # the root moves with the drum's surface
-            anchor = anchor + (road_vx * tx + road_vz * tz) * dt
-        e = np.where(touch, s_road - anchor, 0.0)
+        # along the road normal g = i t (offset w n - d g from the chord point). Its
+        # velocity is the one the generalised forces are work-conjugate to (so damping
+        # always dissipates, and the tread's power is exact): (vx, vz), the consistent
+        # interpolation, plus the element's rotation times d along the road tangent t.
+        if ground.flat:
+            d, t, s_road = pz, 1.0, px
+            vn = vz  # normal (outward) velocity: the penetration rate is -vn
+            vt = chord_turn * d
+            vt += vx
+        else:
+            d, gx, gz = ground.distance(px, pz)
+            t = gz - 1j * gx
+            s_road = px * gz - pz * gx  # the contact point's road coordinate
+            vn = vx * gx + vz * gz
+            vt = vx * gz - vz * gx + chord_turn * d
+            if self._drum is not None:  # the drum's surface moves
+                omega_d = data.qvel[self._drum]  # about -y: counter-clockwise in x-z
+                drum = ground.drum
+                road_vx = -omega_d * (pz - d * gz + drum.radius)
+                road_vz = omega_d * (px - d * gx - drum.x)
+                vn = vn - (road_vx * gx + road_vz * gz)
+                road_vt = road_vx * gz - road_vz * gx
+                vt = vt - road_vt
+        depth = tread.radius - d
+        flags = np.empty((2, s, n_el), dtype=bool)  # (touching, sliding)
+        touch, slide = flags
+        np.greater(depth, 0.0, out=touch)
+        k_depth = tread.brush_radial_stiffness * depth
+        # The sample forces and roots (ft, fn, d ft, anchor) (the rows of the state buffer).
+        y = np.empty((4, s, n_el))
+        ft, fn, d_ft, anchor = y
+        np.multiply(vn, tread.brush_radial_damping, out=fn)
+        np.subtract(k_depth, fn, out=fn)
+        fn *= share
+        np.maximum(fn, 0.0, out=fn)
+        fn *= touch
+        # Bristle roots: a sample entering the contact anchors at its road coordinate.
+        st = self.state if self.state is self._bound else self._bind()
+        state_f, state_b = self._state_f, self._state_b
+        if isinstance(samples, slice):  # the (s, e) views of the state's block
+            block_f = state_f[:, samples].reshape(4, n_el, s).transpose(0, 2, 1)
+            block_b = state_b[:, samples].reshape(2, n_el, s).transpose(0, 2, 1)
+            np.copyto(anchor, block_f[3])
+            was = block_b[0]
+        else:
+            np.take(st.anchor, samples, out=anchor)
+            was = st.in_contact[samples]
+        np.copyto(anchor, s_road, where=touch & ~was)
+        if self._drum is not None:  # the root moves with the drum's surface
+            anchor += road_vt * dt
+        e = s_road - anchor
+        e *= touch
         k_t = tread.brush_tangential_stiffness * share
-        ft = -(k_t * e + tread.brush_tangential_damping * share * vt)
+        c_t = tread.brush_tangential_damping * share
+        np.multiply(k_t, e, out=ft)
+        ft += c_t * vt
+        np.negative(ft, out=ft)
         limit = tread.friction * fn
-        slide = touch & (np.abs(ft) > limit)
-        ft = np.where(slide, -np.sign(e + 1e-30 * vt) * limit, ft)
-        ft = np.where(touch, ft, 0.0)
-        # A sliding bristle's root follows, so that its spring force stays at the limit.
-        anchor = np.where(slide, s_road - np.sign(e) * limit / k_t, anchor)
-        for array, values in (
-            (st.anchor, anchor),
-            (st.in_contact, touch),
-            (st.normal_force, fn),
-            (st.tangential_force, ft),
-            (st.sliding, slide),
-        ):
-            array[:] = 0
-            array[samples] = values
+        np.greater(np.abs(ft), limit, out=slide)
+        slide &= touch
+        damp = c_t * vt
+        damp *= vt
+        if slide.any():  # Coulomb: the force at the limit, against the deflection
+            np.copysign(limit, -(e + 1e-30 * vt), out=ft, where=slide)
+            # A sliding bristle's root follows, so that its spring force stays at the limit.
+            np.subtract(s_road, np.sign(e) * limit / k_t, out=anchor, where=slide)
+            np.abs(ft * vt, out=damp, where=slide)
+        ft *= touch
+        state_f.fill(0.0)
+        state_b.fill(False)
+        if isinstance(samples, slice):
+            block_f[...] = y
+            block_b[...] = flags
+        else:
+            state_f[:, samples] = y
+            state_b[:, samples] = flags
         # Radial: the work of the force's non-elastic part, (k delta - f_n) v_n: c v_n^2 while
-        # the force is positive, the released spring energy where it is clipped at zero.
-        elastic = tread.brush_radial_stiffness * depth * share
-        st.dissipation = float(
-            np.sum((elastic - fn) * vn, where=touch)
-            + np.sum(tread.brush_tangential_damping * share * vt**2, where=touch & ~slide)
-            + np.sum(np.abs(ft * vt), where=slide)
-        )
-        fx = fn * gx + ft * tx
-        fz = fn * gz + ft * tz
-        self.last_x[:] = np.nan
-        self.last_x[samples] = p[:, 0]
-        # Its moment about the chord point the nodal loads assume (added as a couple).
-        moment = offset[:, 0] * fz - offset[:, 1] * fx
-        self.last_points = contact
-        self.last_forces = np.stack([fx, fz], axis=1)
-        self.last_fx = float(fx.sum())
-        self.last_fz = float(fz.sum())
-        return self._generalised(q, fx, fz, moment, c, n, le, i, j, xi, node)
+        # the force is positive, the released spring energy where it is clipped at zero;
+        # tangential: the bristle damping, or the sliding power where a bristle slides.
+        power = k_depth * share
+        power -= fn
+        power *= vn
+        power += damp
+        st.dissipation = float(np.vdot(power, touch))
+        self._last = (self._sample_index[:, pick], px, pz, d, t, st)
+        # Consistent loads: the moment about the chord point is w f_c + d f_t, applied as
+        # a couple of normal forces M / l on the nodes.
+        np.multiply(d, ft, out=d_ft)
+        if not ground.flat:  # the forces along x and z
+            fx = ft * gz + fn * gx
+            np.multiply(fn, gz, out=fn)
+            fn -= ft * gx
+            ft[...] = fx
+        sums = self._w_sum @ y[:3]  # (3, 9, e): of f_x, f_z, d f_t
+        return self._assemble(sums, c, c_conj, le, alpha, g, pick)
 
-    def _weights(
-        self, xi: np.ndarray, le: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Transverse shape functions of a sample: node weights N1, N3, section weights H1, H3.
-
-        Beams: cubic Hermite (N1 = 1 - 3 xi^2 + 2 xi^3, H1 = -l xi (1 - xi)^2, ...; the
-        section rotation turns the tangent away from the outward chord normal). Truss:
-        linear, no sections.
-        """
-        if self.a == 3:
-            n3 = 3 * xi**2 - 2 * xi**3
-            return 1 - n3, n3, -le * xi * (1 - xi) ** 2, le * xi**2 * (1 - xi)
-        zero = np.zeros_like(xi)
-        return 1 - xi, xi, zero, zero
-
-    def _generalised(
+    def _assemble(
         self,
-        q: np.ndarray,
-        fx: np.ndarray,
-        fz: np.ndarray,
-        moment: np.ndarray,
+        sums: np.ndarray,
         c: np.ndarray,
-        n: np.ndarray,
+        c_conj: np.ndarray,
         le: np.ndarray,
-        i: np.ndarray,
-        j: np.ndarray,
-        xi: np.ndarray,
-        node: dict[str, np.ndarray],
+        alpha: np.ndarray,
+        g: np.ndarray,
+        pick: slice | np.ndarray,
     ) -> np.ndarray:
-        """Adds the consistent nodal loads of the sample forces to ``q`` (generalised)."""
-        m = self.m
-        f_c = fx * c[i, 0] + fz * c[i, 1]
-        f_n = fx * n[i, 0] + fz * n[i, 1]
-        n1, n3, h1, h3 = self._weights(xi, le)
-        # The offset moment as a couple across the element: +M/l n at node i, -M/l n at j.
-        couple = moment / le
-        node_f = np.empty((m, 2))
-        for k in range(2):
-            fi = (1 - xi) * f_c * c[i, k] + (n1 * f_n + couple) * n[i, k]
-            fj = xi * f_c * c[i, k] + (n3 * f_n - couple) * n[i, k]
-            node_f[:, k] = np.bincount(i, fi, m) + np.bincount(j, fj, m)
-        er, et, rel = node["er"], node["et"], node["rel"]
-        q[self._dadr[:, 0]] += np.sum(node_f * er, axis=1)
-        q[self._dadr[:, 1]] += np.sum(node_f * et, axis=1)
-        total = node_f.sum(axis=0)
-        q[self._road[1]] += total[0]
-        q[self._vert[1]] += total[1]
-        # Spin: the moment of the nodal forces about the centre, counter-clockwise positive.
-        spin_moment = float(np.sum(rel[:, 0] * node_f[:, 1] - rel[:, 1] * node_f[:, 0]))
-        if self.a == 3:
-            mom = np.bincount(i, f_n * h1, m)
-            mom += np.bincount(j, f_n * h3, m)
-            q[self._dadr[:, 2]] += mom
-            spin_moment += float(mom.sum())
+        """The generalised forces (nv,) of the element end loads.
 
-        q[self._spin[1]] += spin_moment
-        return q
+        Args:
+            sums: The weighted sums over each element's samples (rows of ``_w_sum``) of the
+                sample forces along x and z and of d f_t, (3, 9, e) [N, N, N m].
+            c: Chord unit vectors (e,) complex.
+            c_conj: Their conjugates (e,).
+            le: Chord lengths, (e,) [m].
+            alpha: Section tangent angles from the chord at the ends, (2, e) [rad].
+            g: Node buffer rows at the elements' ends, (rows, 2, e) complex.
+            pick: The sampled elements (a slice or indices).
+        """
+        load = sums[0] + 1j * sums[1]
+        load *= c_conj  # chord frame: f_c - i f_n
+        couple = alpha[0] * load[6].real - alpha[1] * load[7].real
+        couple += sums[2, 8] / le  # M / l: the moment's sum over l
+        gen = np.empty((le.size, self._gen_index.shape[1] // 4, 2), dtype=complex)
+        force = gen[:, 1].T  # the nodes' forces x + i z: c (F_c - i F_n), F_n with couple
+        np.multiply(load[2:4].imag - _COUPLE * couple, 1j, out=force)
+        force += load[0:2].real
+        force *= c
+        np.multiply(force, g[_ER].conjugate(), out=gen[:, 0].T)  # radial + i tangential
+        np.multiply(g[_REL].conjugate(), force, out=gen[:, 2].T)  # Im: moment about centre
+        if self.a == 3:  # hinge moments l sum H / l f_n, on the hinge and the spin
+            np.multiply(load[4:6].imag, (-1.0 - 1j) * le, out=gen[:, 3].T)
+        q = np.bincount(self._gen_index[pick].ravel(), gen.view(float).ravel(), self.nv + 1)
+        self.last_fx = float(q[self._road[1]])
+        self.last_fz = float(q[self._vert[1]])
+        return q[: self.nv]
+
+
+_COUPLE = np.array([[1.0], [-1.0]])  # +M / l on node i, -M / l on node j
+
+
+def _weights(xi: np.ndarray, *, beam: bool) -> tuple[np.ndarray, np.ndarray]:
+    r"""The sample weight matrices W_geo (6 s, 26) and W_sum (9, s).
+
+    W_geo maps the element columns X (complex; as (real, imaginary) pairs) to the samples'
+    x, z, their velocity (vx, vz) without the chord rotation's d term, the belt length per
+    sample l / s and the chord rotation rate w_c. X = [p_i, chord, alpha_i chord,
+    alpha_j chord, (v_i.c) c, (v_j.c) c, alpha_i l w_c c, alpha_j l w_c c, (v_i.n) n,
+    (v_j.n) n, -l turn_i n, -l turn_j n, l / s + i w_c]: p = p_i + xi chord + w n (w =
+    l (b_i alpha_i - b_j alpha_j), the Hermite bulge; n = -i c), and the velocity
+    c (v_c + w w_c) + n v_n with the consistent interpolations v_c (linear) and v_n
+    (Hermite, with the section rates). W_sum gives the per-element sums of the chord loads
+    (i, j), normal loads (i, j), hinge moments / l (i, j), the bulge's moment arms / l
+    (i, j) and the plain sum.
+    """
+    s = xi.size
+    b_i, b_j = xi * (1 - xi) ** 2, xi**2 * (1 - xi)
+    if beam:  # cubic Hermite across the chord, hinge weights H / l
+        n3 = 3 * xi**2 - 2 * xi**3
+        n1, h1, h3 = 1 - n3, -b_i, b_j
+    else:  # truss: linear, no sections
+        n1, n3 = 1 - xi, xi
+        h1 = h3 = np.zeros(s)
+    w = np.zeros((6, s, 13, 2))  # (quantity, sample, column, real / imaginary part)
+    one = np.ones(s)
+    w[0, :, 0, 0], w[0, :, 1, 0], w[0, :, 2, 1], w[0, :, 3, 1] = one, xi, b_i, -b_j
+    w[1, :, 0, 1], w[1, :, 1, 1], w[1, :, 2, 0], w[1, :, 3, 0] = one, xi, -b_i, b_j
+    for part in (0, 1):  # vx from the real parts, vz from the imaginary parts
+        w[2 + part, :, 4:12, part] = np.stack([1 - xi, xi, b_i, -b_j, n1, n3, -h1, -h3], 1)
+    w[4, :, 12, 0] = one
+    w[5, :, 12, 1] = one
+    w_sum = np.stack([1 - xi, xi, n1, n3, h1, h3, b_i, b_j, one])
+    return w.reshape(6 * s, 26), w_sum
+
+
+def _block(adr: np.ndarray) -> tuple[int, int] | None:
+    """(start, stop) of (kind, node) addresses that are consecutive per node, else None."""
+    a, m = adr.shape
+    start = int(adr[0, 0])
+    if np.array_equal(adr, start + np.arange(a)[:, None] + a * np.arange(m)):
+        return start, start + a * m
+    return None
+
+
+def _xz(z: np.ndarray) -> np.ndarray:
+    """Complex points x + i z as a (k, 2) array of (x, z)."""
+    return np.stack([z.real, z.imag], axis=-1)
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:
