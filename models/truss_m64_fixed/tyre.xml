@@ -1,6 +1,6 @@
 <mujoco model="tyre_truss_m64_fixed">
   <compiler angle="radian" inertiafromgeom="false" />
-  <option timestep="1.2852206725382823e-05" integrator="implicitfast">
+  <option timestep="0.000238732414637843" integrator="implicitfast">
     <flag contact="disable" />
   </option>
   <worldbody>
@@ -11,386 +11,386 @@
       <geom name="rim_spoke_1" size="0.17145 0.07904 0.012" quat="0.707107 0 -0.707107 0" type="box" contype="0" conaffinity="0" group="1" rgba="0.45 0.45 0.5 1" />
       <body name="node_000" pos="0.3 0 0">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_000_radial" type="slide" stiffness="56813.739644762914" axis="1 0 0" />
-        <joint name="node_000_tangential" type="slide" stiffness="19105.792072347176" />
+        <joint name="node_000_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="1 0 0" />
+        <joint name="node_000_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" />
         <geom name="tread_000" size="0.01 0.0147203" quat="0 1 0 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_001" pos="0.2985554180016591 0 0.02940514209886818">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_001_radial" type="slide" stiffness="56813.739644762914" axis="0.9951847266721969 0 0.0980171403295606" />
-        <joint name="node_001_tangential" type="slide" stiffness="19105.792072347176" axis="-0.0980171403295606 0 0.9951847266721969" />
+        <joint name="node_001_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9951847266721969 0 0.0980171403295606" />
+        <joint name="node_001_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.0980171403295606 0 0.9951847266721969" />
         <geom name="tread_001" size="0.01 0.0147203" quat="0.0490677 0 0.998795 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_002" pos="0.2942355841209691 0 0.05852709660483847">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_002_radial" type="slide" stiffness="56813.739644762914" axis="0.9807852804032304 0 0.19509032201612825" />
-        <joint name="node_002_tangential" type="slide" stiffness="19105.792072347176" axis="-0.19509032201612825 0 0.9807852804032304" />
+        <joint name="node_002_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9807852804032304 0 0.19509032201612825" />
+        <joint name="node_002_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.19509032201612825 0 0.9807852804032304" />
         <geom name="tread_002" size="0.01 0.0147203" quat="0.0980171 0 0.995185 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_003" pos="0.2870821007196626 0 0.0870854031763387">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_003_radial" type="slide" stiffness="56813.739644762914" axis="0.9569403357322088 0 0.29028467725446233" />
-        <joint name="node_003_tangential" type="slide" stiffness="19105.792072347176" axis="-0.29028467725446233 0 0.9569403357322088" />
+        <joint name="node_003_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9569403357322088 0 0.29028467725446233" />
+        <joint name="node_003_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.29028467725446233 0 0.9569403357322088" />
         <geom name="tread_003" size="0.01 0.0147203" quat="0.14673 0 0.989177 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_004" pos="0.27716385975338603 0 0.11480502970952693">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_004_radial" type="slide" stiffness="56813.739644762914" axis="0.9238795325112867 0 0.3826834323650898" />
-        <joint name="node_004_tangential" type="slide" stiffness="19105.792072347176" axis="-0.3826834323650898 0 0.9238795325112867" />
+        <joint name="node_004_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9238795325112867 0 0.3826834323650898" />
+        <joint name="node_004_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.3826834323650898 0 0.9238795325112867" />
         <geom name="tread_004" size="0.01 0.0147203" quat="0.19509 0 0.980785 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_005" pos="0.2645763793045065 0 0.1414190210477993">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_005_radial" type="slide" stiffness="56813.739644762914" axis="0.881921264348355 0 0.47139673682599764" />
-        <joint name="node_005_tangential" type="slide" stiffness="19105.792072347176" axis="-0.47139673682599764 0 0.881921264348355" />
+        <joint name="node_005_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.881921264348355 0 0.47139673682599764" />
+        <joint name="node_005_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.47139673682599764 0 0.881921264348355" />
         <geom name="tread_005" size="0.01 0.0147203" quat="0.24298 0 0.970031 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_006" pos="0.24944088369076356 0 0.16667106990588065">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_006_radial" type="slide" stiffness="56813.739644762914" axis="0.8314696123025452 0 0.5555702330196022" />
-        <joint name="node_006_tangential" type="slide" stiffness="19105.792072347176" axis="-0.5555702330196022 0 0.8314696123025452" />
+        <joint name="node_006_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.8314696123025452 0 0.5555702330196022" />
+        <joint name="node_006_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.5555702330196022 0 0.8314696123025452" />
         <geom name="tread_006" size="0.01 0.0147203" quat="0.290285 0 0.95694 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_007" pos="0.2319031360088211 0 0.19031798524909363">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_007_radial" type="slide" stiffness="56813.739644762914" axis="0.773010453362737 0 0.6343932841636455" />
-        <joint name="node_007_tangential" type="slide" stiffness="19105.792072347176" axis="-0.6343932841636455 0 0.773010453362737" />
+        <joint name="node_007_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.773010453362737 0 0.6343932841636455" />
+        <joint name="node_007_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.6343932841636455 0 0.773010453362737" />
         <geom name="tread_007" size="0.01 0.0147203" quat="0.33689 0 0.941544 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_008" pos="0.21213203435596426 0 0.21213203435596423">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_008_radial" type="slide" stiffness="56813.739644762914" axis="0.7071067811865476 0 0.7071067811865475" />
-        <joint name="node_008_tangential" type="slide" stiffness="19105.792072347176" axis="-0.7071067811865475 0 0.7071067811865476" />
+        <joint name="node_008_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.7071067811865476 0 0.7071067811865475" />
+        <joint name="node_008_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.7071067811865475 0 0.7071067811865476" />
         <geom name="tread_008" size="0.01 0.0147203" quat="0.382683 0 0.92388 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_009" pos="0.19031798524909363 0 0.2319031360088211">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_009_radial" type="slide" stiffness="56813.739644762914" axis="0.6343932841636455 0 0.773010453362737" />
-        <joint name="node_009_tangential" type="slide" stiffness="19105.792072347176" axis="-0.773010453362737 0 0.6343932841636455" />
+        <joint name="node_009_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.6343932841636455 0 0.773010453362737" />
+        <joint name="node_009_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.773010453362737 0 0.6343932841636455" />
         <geom name="tread_009" size="0.01 0.0147203" quat="0.427555 0 0.903989 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_010" pos="0.16667106990588068 0 0.24944088369076356">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_010_radial" type="slide" stiffness="56813.739644762914" axis="0.5555702330196023 0 0.8314696123025452" />
-        <joint name="node_010_tangential" type="slide" stiffness="19105.792072347176" axis="-0.8314696123025452 0 0.5555702330196023" />
+        <joint name="node_010_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.5555702330196023 0 0.8314696123025452" />
+        <joint name="node_010_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.8314696123025452 0 0.5555702330196023" />
         <geom name="tread_010" size="0.01 0.0147203" quat="0.471397 0 0.881921 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_011" pos="0.14141902104779933 0 0.26457637930450645">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_011_radial" type="slide" stiffness="56813.739644762914" axis="0.4713967368259978 0 0.8819212643483549" />
-        <joint name="node_011_tangential" type="slide" stiffness="19105.792072347176" axis="-0.8819212643483549 0 0.4713967368259978" />
+        <joint name="node_011_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.4713967368259978 0 0.8819212643483549" />
+        <joint name="node_011_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.8819212643483549 0 0.4713967368259978" />
         <geom name="tread_011" size="0.01 0.0147203" quat="0.514103 0 0.857729 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_012" pos="0.11480502970952694 0 0.27716385975338603">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_012_radial" type="slide" stiffness="56813.739644762914" axis="0.38268343236508984 0 0.9238795325112867" />
-        <joint name="node_012_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9238795325112867 0 0.38268343236508984" />
+        <joint name="node_012_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.38268343236508984 0 0.9238795325112867" />
+        <joint name="node_012_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9238795325112867 0 0.38268343236508984" />
         <geom name="tread_012" size="0.01 0.0147203" quat="0.55557 0 0.83147 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_013" pos="0.0870854031763387 0 0.28708210071966267">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_013_radial" type="slide" stiffness="56813.739644762914" axis="0.29028467725446233 0 0.9569403357322089" />
-        <joint name="node_013_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9569403357322089 0 0.29028467725446233" />
+        <joint name="node_013_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.29028467725446233 0 0.9569403357322089" />
+        <joint name="node_013_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9569403357322089 0 0.29028467725446233" />
         <geom name="tread_013" size="0.01 0.0147203" quat="0.595699 0 0.803208 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_014" pos="0.0585270966048385 0 0.2942355841209691">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_014_radial" type="slide" stiffness="56813.739644762914" axis="0.19509032201612833 0 0.9807852804032304" />
-        <joint name="node_014_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9807852804032304 0 0.19509032201612833" />
+        <joint name="node_014_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.19509032201612833 0 0.9807852804032304" />
+        <joint name="node_014_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9807852804032304 0 0.19509032201612833" />
         <geom name="tread_014" size="0.01 0.0147203" quat="0.634393 0 0.77301 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_015" pos="0.02940514209886823 0 0.298555418001659">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_015_radial" type="slide" stiffness="56813.739644762914" axis="0.09801714032956077 0 0.9951847266721968" />
-        <joint name="node_015_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9951847266721968 0 0.09801714032956077" />
+        <joint name="node_015_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.09801714032956077 0 0.9951847266721968" />
+        <joint name="node_015_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9951847266721968 0 0.09801714032956077" />
         <geom name="tread_015" size="0.01 0.0147203" quat="0.671559 0 0.740951 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_016" pos="1.8369701987210297e-17 0 0.3">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_016_radial" type="slide" stiffness="56813.739644762914" />
-        <joint name="node_016_tangential" type="slide" stiffness="19105.792072347176" axis="-1 0 6.123233995736766e-17" />
+        <joint name="node_016_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" />
+        <joint name="node_016_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-1 0 6.123233995736766e-17" />
         <geom name="tread_016" size="0.01 0.0147203" quat="0.707107 0 0.707107 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_017" pos="-0.029405142098868194 0 0.2985554180016591">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_017_radial" type="slide" stiffness="56813.739644762914" axis="-0.09801714032956065 0 0.9951847266721969" />
-        <joint name="node_017_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9951847266721969 0 -0.09801714032956065" />
+        <joint name="node_017_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.09801714032956065 0 0.9951847266721969" />
+        <joint name="node_017_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9951847266721969 0 -0.09801714032956065" />
         <geom name="tread_017" size="0.01 0.0147203" quat="0.740951 0 0.671559 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_018" pos="-0.05852709660483846 0 0.2942355841209691">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_018_radial" type="slide" stiffness="56813.739644762914" axis="-0.1950903220161282 0 0.9807852804032304" />
-        <joint name="node_018_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9807852804032304 0 -0.1950903220161282" />
+        <joint name="node_018_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.1950903220161282 0 0.9807852804032304" />
+        <joint name="node_018_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9807852804032304 0 -0.1950903220161282" />
         <geom name="tread_018" size="0.01 0.0147203" quat="0.77301 0 0.634393 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_019" pos="-0.08708540317633864 0 0.28708210071966267">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_019_radial" type="slide" stiffness="56813.739644762914" axis="-0.29028467725446216 0 0.9569403357322089" />
-        <joint name="node_019_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9569403357322089 0 -0.29028467725446216" />
+        <joint name="node_019_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.29028467725446216 0 0.9569403357322089" />
+        <joint name="node_019_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9569403357322089 0 -0.29028467725446216" />
         <geom name="tread_019" size="0.01 0.0147203" quat="0.803208 0 0.595699 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_020" pos="-0.11480502970952691 0 0.27716385975338603">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_020_radial" type="slide" stiffness="56813.739644762914" axis="-0.3826834323650897 0 0.9238795325112867" />
-        <joint name="node_020_tangential" type="slide" stiffness="19105.792072347176" axis="-0.9238795325112867 0 -0.3826834323650897" />
+        <joint name="node_020_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.3826834323650897 0 0.9238795325112867" />
+        <joint name="node_020_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.9238795325112867 0 -0.3826834323650897" />
         <geom name="tread_020" size="0.01 0.0147203" quat="0.83147 0 0.55557 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_021" pos="-0.1414190210477993 0 0.2645763793045065">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_021_radial" type="slide" stiffness="56813.739644762914" axis="-0.4713967368259977 0 0.881921264348355" />
-        <joint name="node_021_tangential" type="slide" stiffness="19105.792072347176" axis="-0.881921264348355 0 -0.4713967368259977" />
+        <joint name="node_021_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.4713967368259977 0 0.881921264348355" />
+        <joint name="node_021_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.881921264348355 0 -0.4713967368259977" />
         <geom name="tread_021" size="0.01 0.0147203" quat="0.857729 0 0.514103 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_022" pos="-0.16667106990588057 0 0.24944088369076362">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_022_radial" type="slide" stiffness="56813.739644762914" axis="-0.555570233019602 0 0.8314696123025455" />
-        <joint name="node_022_tangential" type="slide" stiffness="19105.792072347176" axis="-0.8314696123025455 0 -0.555570233019602" />
+        <joint name="node_022_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.555570233019602 0 0.8314696123025455" />
+        <joint name="node_022_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.8314696123025455 0 -0.555570233019602" />
         <geom name="tread_022" size="0.01 0.0147203" quat="0.881921 0 0.471397 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_023" pos="-0.1903179852490936 0 0.23190313600882112">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_023_radial" type="slide" stiffness="56813.739644762914" axis="-0.6343932841636454 0 0.7730104533627371" />
-        <joint name="node_023_tangential" type="slide" stiffness="19105.792072347176" axis="-0.7730104533627371 0 -0.6343932841636454" />
+        <joint name="node_023_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.6343932841636454 0 0.7730104533627371" />
+        <joint name="node_023_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.7730104533627371 0 -0.6343932841636454" />
         <geom name="tread_023" size="0.01 0.0147203" quat="0.903989 0 0.427555 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_024" pos="-0.21213203435596423 0 0.21213203435596426">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_024_radial" type="slide" stiffness="56813.739644762914" axis="-0.7071067811865475 0 0.7071067811865476" />
-        <joint name="node_024_tangential" type="slide" stiffness="19105.792072347176" axis="-0.7071067811865476 0 -0.7071067811865475" />
+        <joint name="node_024_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.7071067811865475 0 0.7071067811865476" />
+        <joint name="node_024_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.7071067811865476 0 -0.7071067811865475" />
         <geom name="tread_024" size="0.01 0.0147203" quat="0.92388 0 0.382683 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_025" pos="-0.2319031360088211 0 0.19031798524909363">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_025_radial" type="slide" stiffness="56813.739644762914" axis="-0.773010453362737 0 0.6343932841636455" />
-        <joint name="node_025_tangential" type="slide" stiffness="19105.792072347176" axis="-0.6343932841636455 0 -0.773010453362737" />
+        <joint name="node_025_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.773010453362737 0 0.6343932841636455" />
+        <joint name="node_025_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.6343932841636455 0 -0.773010453362737" />
         <geom name="tread_025" size="0.01 0.0147203" quat="0.941544 0 0.33689 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_026" pos="-0.2494408836907636 0 0.16667106990588065">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_026_radial" type="slide" stiffness="56813.739644762914" axis="-0.8314696123025453 0 0.5555702330196022" />
-        <joint name="node_026_tangential" type="slide" stiffness="19105.792072347176" axis="-0.5555702330196022 0 -0.8314696123025453" />
+        <joint name="node_026_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.8314696123025453 0 0.5555702330196022" />
+        <joint name="node_026_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.5555702330196022 0 -0.8314696123025453" />
         <geom name="tread_026" size="0.01 0.0147203" quat="0.95694 0 0.290285 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_027" pos="-0.26457637930450645 0 0.14141902104779935">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_027_radial" type="slide" stiffness="56813.739644762914" axis="-0.8819212643483549 0 0.47139673682599786" />
-        <joint name="node_027_tangential" type="slide" stiffness="19105.792072347176" axis="-0.47139673682599786 0 -0.8819212643483549" />
+        <joint name="node_027_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.8819212643483549 0 0.47139673682599786" />
+        <joint name="node_027_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.47139673682599786 0 -0.8819212643483549" />
         <geom name="tread_027" size="0.01 0.0147203" quat="0.970031 0 0.24298 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_028" pos="-0.27716385975338603 0 0.11480502970952697">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_028_radial" type="slide" stiffness="56813.739644762914" axis="-0.9238795325112867 0 0.3826834323650899" />
-        <joint name="node_028_tangential" type="slide" stiffness="19105.792072347176" axis="-0.3826834323650899 0 -0.9238795325112867" />
+        <joint name="node_028_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9238795325112867 0 0.3826834323650899" />
+        <joint name="node_028_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.3826834323650899 0 -0.9238795325112867" />
         <geom name="tread_028" size="0.01 0.0147203" quat="0.980785 0 0.19509 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_029" pos="-0.2870821007196626 0 0.08708540317633871">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_029_radial" type="slide" stiffness="56813.739644762914" axis="-0.9569403357322088 0 0.2902846772544624" />
-        <joint name="node_029_tangential" type="slide" stiffness="19105.792072347176" axis="-0.2902846772544624 0 -0.9569403357322088" />
+        <joint name="node_029_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9569403357322088 0 0.2902846772544624" />
+        <joint name="node_029_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.2902846772544624 0 -0.9569403357322088" />
         <geom name="tread_029" size="0.01 0.0147203" quat="0.989177 0 0.14673 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_030" pos="-0.2942355841209691 0 0.05852709660483858">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_030_radial" type="slide" stiffness="56813.739644762914" axis="-0.9807852804032304 0 0.1950903220161286" />
-        <joint name="node_030_tangential" type="slide" stiffness="19105.792072347176" axis="-0.1950903220161286 0 -0.9807852804032304" />
+        <joint name="node_030_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9807852804032304 0 0.1950903220161286" />
+        <joint name="node_030_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.1950903220161286 0 -0.9807852804032304" />
         <geom name="tread_030" size="0.01 0.0147203" quat="0.995185 0 0.0980171 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_031" pos="-0.298555418001659 0 0.029405142098868246">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_031_radial" type="slide" stiffness="56813.739644762914" axis="-0.9951847266721968 0 0.09801714032956083" />
-        <joint name="node_031_tangential" type="slide" stiffness="19105.792072347176" axis="-0.09801714032956083 0 -0.9951847266721968" />
+        <joint name="node_031_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9951847266721968 0 0.09801714032956083" />
+        <joint name="node_031_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-0.09801714032956083 0 -0.9951847266721968" />
         <geom name="tread_031" size="0.01 0.0147203" quat="0.998795 0 0.0490677 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_032" pos="-0.3 0 3.6739403974420595e-17">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_032_radial" type="slide" stiffness="56813.739644762914" axis="-1 0 1.2246467991473532e-16" />
-        <joint name="node_032_tangential" type="slide" stiffness="19105.792072347176" axis="-1.2246467991473532e-16 0 -1" />
+        <joint name="node_032_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-1 0 1.2246467991473532e-16" />
+        <joint name="node_032_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="-1.2246467991473532e-16 0 -1" />
         <geom name="tread_032" size="0.01 0.0147203" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_033" pos="-0.2985554180016591 0 -0.029405142098868176">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_033_radial" type="slide" stiffness="56813.739644762914" axis="-0.9951847266721969 0 -0.09801714032956059" />
-        <joint name="node_033_tangential" type="slide" stiffness="19105.792072347176" axis="0.09801714032956059 0 -0.9951847266721969" />
+        <joint name="node_033_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9951847266721969 0 -0.09801714032956059" />
+        <joint name="node_033_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.09801714032956059 0 -0.9951847266721969" />
         <geom name="tread_033" size="0.01 0.0147203" quat="0.998795 0 -0.0490677 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_034" pos="-0.2942355841209691 0 -0.058527096604838506">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_034_radial" type="slide" stiffness="56813.739644762914" axis="-0.9807852804032304 0 -0.19509032201612836" />
-        <joint name="node_034_tangential" type="slide" stiffness="19105.792072347176" axis="0.19509032201612836 0 -0.9807852804032304" />
+        <joint name="node_034_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9807852804032304 0 -0.19509032201612836" />
+        <joint name="node_034_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.19509032201612836 0 -0.9807852804032304" />
         <geom name="tread_034" size="0.01 0.0147203" quat="0.995185 0 -0.0980171 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_035" pos="-0.28708210071966267 0 -0.08708540317633863">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_035_radial" type="slide" stiffness="56813.739644762914" axis="-0.9569403357322089 0 -0.2902846772544621" />
-        <joint name="node_035_tangential" type="slide" stiffness="19105.792072347176" axis="0.2902846772544621 0 -0.9569403357322089" />
+        <joint name="node_035_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9569403357322089 0 -0.2902846772544621" />
+        <joint name="node_035_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.2902846772544621 0 -0.9569403357322089" />
         <geom name="tread_035" size="0.01 0.0147203" quat="0.989177 0 -0.14673 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_036" pos="-0.27716385975338603 0 -0.1148050297095269">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_036_radial" type="slide" stiffness="56813.739644762914" axis="-0.9238795325112868 0 -0.38268343236508967" />
-        <joint name="node_036_tangential" type="slide" stiffness="19105.792072347176" axis="0.38268343236508967 0 -0.9238795325112868" />
+        <joint name="node_036_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.9238795325112868 0 -0.38268343236508967" />
+        <joint name="node_036_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.38268343236508967 0 -0.9238795325112868" />
         <geom name="tread_036" size="0.01 0.0147203" quat="0.980785 0 -0.19509 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_037" pos="-0.2645763793045065 0 -0.1414190210477993">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_037_radial" type="slide" stiffness="56813.739644762914" axis="-0.881921264348355 0 -0.47139673682599764" />
-        <joint name="node_037_tangential" type="slide" stiffness="19105.792072347176" axis="0.47139673682599764 0 -0.881921264348355" />
+        <joint name="node_037_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.881921264348355 0 -0.47139673682599764" />
+        <joint name="node_037_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.47139673682599764 0 -0.881921264348355" />
         <geom name="tread_037" size="0.01 0.0147203" quat="0.970031 0 -0.24298 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_038" pos="-0.24944088369076362 0 -0.16667106990588057">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_038_radial" type="slide" stiffness="56813.739644762914" axis="-0.8314696123025455 0 -0.555570233019602" />
-        <joint name="node_038_tangential" type="slide" stiffness="19105.792072347176" axis="0.555570233019602 0 -0.8314696123025455" />
+        <joint name="node_038_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.8314696123025455 0 -0.555570233019602" />
+        <joint name="node_038_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.555570233019602 0 -0.8314696123025455" />
         <geom name="tread_038" size="0.01 0.0147203" quat="0.95694 0 -0.290285 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_039" pos="-0.23190313600882112 0 -0.19031798524909357">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_039_radial" type="slide" stiffness="56813.739644762914" axis="-0.7730104533627371 0 -0.6343932841636453" />
-        <joint name="node_039_tangential" type="slide" stiffness="19105.792072347176" axis="0.6343932841636453 0 -0.7730104533627371" />
+        <joint name="node_039_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.7730104533627371 0 -0.6343932841636453" />
+        <joint name="node_039_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.6343932841636453 0 -0.7730104533627371" />
         <geom name="tread_039" size="0.01 0.0147203" quat="0.941544 0 -0.33689 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_040" pos="-0.2121320343559643 0 -0.21213203435596423">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_040_radial" type="slide" stiffness="56813.739644762914" axis="-0.7071067811865477 0 -0.7071067811865475" />
-        <joint name="node_040_tangential" type="slide" stiffness="19105.792072347176" axis="0.7071067811865475 0 -0.7071067811865477" />
+        <joint name="node_040_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.7071067811865477 0 -0.7071067811865475" />
+        <joint name="node_040_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.7071067811865475 0 -0.7071067811865477" />
         <geom name="tread_040" size="0.01 0.0147203" quat="0.92388 0 -0.382683 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_041" pos="-0.19031798524909377 0 -0.23190313600882098">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_041_radial" type="slide" stiffness="56813.739644762914" axis="-0.6343932841636459 0 -0.7730104533627367" />
-        <joint name="node_041_tangential" type="slide" stiffness="19105.792072347176" axis="0.7730104533627367 0 -0.6343932841636459" />
+        <joint name="node_041_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.6343932841636459 0 -0.7730104533627367" />
+        <joint name="node_041_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.7730104533627367 0 -0.6343932841636459" />
         <geom name="tread_041" size="0.01 0.0147203" quat="0.903989 0 -0.427555 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_042" pos="-0.16667106990588065 0 -0.24944088369076356">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_042_radial" type="slide" stiffness="56813.739644762914" axis="-0.5555702330196022 0 -0.8314696123025452" />
-        <joint name="node_042_tangential" type="slide" stiffness="19105.792072347176" axis="0.8314696123025452 0 -0.5555702330196022" />
+        <joint name="node_042_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.5555702330196022 0 -0.8314696123025452" />
+        <joint name="node_042_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.8314696123025452 0 -0.5555702330196022" />
         <geom name="tread_042" size="0.01 0.0147203" quat="0.881921 0 -0.471397 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_043" pos="-0.14141902104779935 0 -0.26457637930450645">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_043_radial" type="slide" stiffness="56813.739644762914" axis="-0.47139673682599786 0 -0.8819212643483549" />
-        <joint name="node_043_tangential" type="slide" stiffness="19105.792072347176" axis="0.8819212643483549 0 -0.47139673682599786" />
+        <joint name="node_043_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.47139673682599786 0 -0.8819212643483549" />
+        <joint name="node_043_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.8819212643483549 0 -0.47139673682599786" />
         <geom name="tread_043" size="0.01 0.0147203" quat="0.857729 0 -0.514103 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_044" pos="-0.11480502970952709 0 -0.2771638597533859">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_044_radial" type="slide" stiffness="56813.739644762914" axis="-0.38268343236509034 0 -0.9238795325112865" />
-        <joint name="node_044_tangential" type="slide" stiffness="19105.792072347176" axis="0.9238795325112865 0 -0.38268343236509034" />
+        <joint name="node_044_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.38268343236509034 0 -0.9238795325112865" />
+        <joint name="node_044_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9238795325112865 0 -0.38268343236509034" />
         <geom name="tread_044" size="0.01 0.0147203" quat="0.83147 0 -0.55557 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_045" pos="-0.08708540317633873 0 -0.2870821007196626">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_045_radial" type="slide" stiffness="56813.739644762914" axis="-0.29028467725446244 0 -0.9569403357322088" />
-        <joint name="node_045_tangential" type="slide" stiffness="19105.792072347176" axis="0.9569403357322088 0 -0.29028467725446244" />
+        <joint name="node_045_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.29028467725446244 0 -0.9569403357322088" />
+        <joint name="node_045_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9569403357322088 0 -0.29028467725446244" />
         <geom name="tread_045" size="0.01 0.0147203" quat="0.803208 0 -0.595699 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_046" pos="-0.0585270966048386 0 -0.29423558412096906">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_046_radial" type="slide" stiffness="56813.739644762914" axis="-0.19509032201612866 0 -0.9807852804032303" />
-        <joint name="node_046_tangential" type="slide" stiffness="19105.792072347176" axis="0.9807852804032303 0 -0.19509032201612866" />
+        <joint name="node_046_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.19509032201612866 0 -0.9807852804032303" />
+        <joint name="node_046_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9807852804032303 0 -0.19509032201612866" />
         <geom name="tread_046" size="0.01 0.0147203" quat="0.77301 0 -0.634393 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_047" pos="-0.029405142098868135 0 -0.2985554180016591">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_047_radial" type="slide" stiffness="56813.739644762914" axis="-0.09801714032956045 0 -0.9951847266721969" />
-        <joint name="node_047_tangential" type="slide" stiffness="19105.792072347176" axis="0.9951847266721969 0 -0.09801714032956045" />
+        <joint name="node_047_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-0.09801714032956045 0 -0.9951847266721969" />
+        <joint name="node_047_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9951847266721969 0 -0.09801714032956045" />
         <geom name="tread_047" size="0.01 0.0147203" quat="0.740951 0 -0.671559 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_048" pos="-5.510910596163089e-17 0 -0.3">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_048_radial" type="slide" stiffness="56813.739644762914" axis="-1.8369701987210297e-16 0 -1" />
-        <joint name="node_048_tangential" type="slide" stiffness="19105.792072347176" axis="1 0 -1.8369701987210297e-16" />
+        <joint name="node_048_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="-1.8369701987210297e-16 0 -1" />
+        <joint name="node_048_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="1 0 -1.8369701987210297e-16" />
         <geom name="tread_048" size="0.01 0.0147203" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_049" pos="0.029405142098868027 0 -0.2985554180016591">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_049_radial" type="slide" stiffness="56813.739644762914" axis="0.09801714032956009 0 -0.9951847266721969" />
-        <joint name="node_049_tangential" type="slide" stiffness="19105.792072347176" axis="0.9951847266721969 0 0.09801714032956009" />
+        <joint name="node_049_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.09801714032956009 0 -0.9951847266721969" />
+        <joint name="node_049_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9951847266721969 0 0.09801714032956009" />
         <geom name="tread_049" size="0.01 0.0147203" quat="0.671559 0 -0.740951 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_050" pos="0.058527096604838486 0 -0.2942355841209691">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_050_radial" type="slide" stiffness="56813.739644762914" axis="0.1950903220161283 0 -0.9807852804032304" />
-        <joint name="node_050_tangential" type="slide" stiffness="19105.792072347176" axis="0.9807852804032304 0 0.1950903220161283" />
+        <joint name="node_050_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.1950903220161283 0 -0.9807852804032304" />
+        <joint name="node_050_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9807852804032304 0 0.1950903220161283" />
         <geom name="tread_050" size="0.01 0.0147203" quat="0.634393 0 -0.77301 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_051" pos="0.08708540317633862 0 -0.28708210071966267">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_051_radial" type="slide" stiffness="56813.739644762914" axis="0.29028467725446205 0 -0.9569403357322089" />
-        <joint name="node_051_tangential" type="slide" stiffness="19105.792072347176" axis="0.9569403357322089 0 0.29028467725446205" />
+        <joint name="node_051_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.29028467725446205 0 -0.9569403357322089" />
+        <joint name="node_051_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9569403357322089 0 0.29028467725446205" />
         <geom name="tread_051" size="0.01 0.0147203" quat="0.595699 0 -0.803208 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_052" pos="0.114805029709527 0 -0.277163859753386">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_052_radial" type="slide" stiffness="56813.739644762914" axis="0.38268343236509 0 -0.9238795325112866" />
-        <joint name="node_052_tangential" type="slide" stiffness="19105.792072347176" axis="0.9238795325112866 0 0.38268343236509" />
+        <joint name="node_052_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.38268343236509 0 -0.9238795325112866" />
+        <joint name="node_052_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.9238795325112866 0 0.38268343236509" />
         <geom name="tread_052" size="0.01 0.0147203" quat="0.55557 0 -0.83147 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_053" pos="0.14141902104779927 0 -0.2645763793045065">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_053_radial" type="slide" stiffness="56813.739644762914" axis="0.4713967368259976 0 -0.881921264348355" />
-        <joint name="node_053_tangential" type="slide" stiffness="19105.792072347176" axis="0.881921264348355 0 0.4713967368259976" />
+        <joint name="node_053_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.4713967368259976 0 -0.881921264348355" />
+        <joint name="node_053_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.881921264348355 0 0.4713967368259976" />
         <geom name="tread_053" size="0.01 0.0147203" quat="0.514103 0 -0.857729 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_054" pos="0.16667106990588054 0 -0.24944088369076362">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_054_radial" type="slide" stiffness="56813.739644762914" axis="0.5555702330196018 0 -0.8314696123025455" />
-        <joint name="node_054_tangential" type="slide" stiffness="19105.792072347176" axis="0.8314696123025455 0 0.5555702330196018" />
+        <joint name="node_054_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.5555702330196018 0 -0.8314696123025455" />
+        <joint name="node_054_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.8314696123025455 0 0.5555702330196018" />
         <geom name="tread_054" size="0.01 0.0147203" quat="0.471397 0 -0.881921 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_055" pos="0.19031798524909369 0 -0.23190313600882106">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_055_radial" type="slide" stiffness="56813.739644762914" axis="0.6343932841636456 0 -0.7730104533627369" />
-        <joint name="node_055_tangential" type="slide" stiffness="19105.792072347176" axis="0.7730104533627369 0 0.6343932841636456" />
+        <joint name="node_055_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.6343932841636456 0 -0.7730104533627369" />
+        <joint name="node_055_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.7730104533627369 0 0.6343932841636456" />
         <geom name="tread_055" size="0.01 0.0147203" quat="0.427555 0 -0.903989 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_056" pos="0.2121320343559642 0 -0.2121320343559643">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_056_radial" type="slide" stiffness="56813.739644762914" axis="0.7071067811865474 0 -0.7071067811865477" />
-        <joint name="node_056_tangential" type="slide" stiffness="19105.792072347176" axis="0.7071067811865477 0 0.7071067811865474" />
+        <joint name="node_056_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.7071067811865474 0 -0.7071067811865477" />
+        <joint name="node_056_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.7071067811865477 0 0.7071067811865474" />
         <geom name="tread_056" size="0.01 0.0147203" quat="0.382683 0 -0.92388 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_057" pos="0.23190313600882098 0 -0.19031798524909377">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_057_radial" type="slide" stiffness="56813.739644762914" axis="0.7730104533627367 0 -0.6343932841636459" />
-        <joint name="node_057_tangential" type="slide" stiffness="19105.792072347176" axis="0.6343932841636459 0 0.7730104533627367" />
+        <joint name="node_057_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.7730104533627367 0 -0.6343932841636459" />
+        <joint name="node_057_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.6343932841636459 0 0.7730104533627367" />
         <geom name="tread_057" size="0.01 0.0147203" quat="0.33689 0 -0.941544 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_058" pos="0.24944088369076356 0 -0.16667106990588065">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_058_radial" type="slide" stiffness="56813.739644762914" axis="0.8314696123025452 0 -0.5555702330196022" />
-        <joint name="node_058_tangential" type="slide" stiffness="19105.792072347176" axis="0.5555702330196022 0 0.8314696123025452" />
+        <joint name="node_058_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.8314696123025452 0 -0.5555702330196022" />
+        <joint name="node_058_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.5555702330196022 0 0.8314696123025452" />
         <geom name="tread_058" size="0.01 0.0147203" quat="0.290285 0 -0.95694 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_059" pos="0.26457637930450645 0 -0.14141902104779938">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_059_radial" type="slide" stiffness="56813.739644762914" axis="0.8819212643483548 0 -0.4713967368259979" />
-        <joint name="node_059_tangential" type="slide" stiffness="19105.792072347176" axis="0.4713967368259979 0 0.8819212643483548" />
+        <joint name="node_059_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.8819212643483548 0 -0.4713967368259979" />
+        <joint name="node_059_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.4713967368259979 0 0.8819212643483548" />
         <geom name="tread_059" size="0.01 0.0147203" quat="0.24298 0 -0.970031 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_060" pos="0.2771638597533859 0 -0.1148050297095271">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_060_radial" type="slide" stiffness="56813.739644762914" axis="0.9238795325112865 0 -0.3826834323650904" />
-        <joint name="node_060_tangential" type="slide" stiffness="19105.792072347176" axis="0.3826834323650904 0 0.9238795325112865" />
+        <joint name="node_060_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9238795325112865 0 -0.3826834323650904" />
+        <joint name="node_060_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.3826834323650904 0 0.9238795325112865" />
         <geom name="tread_060" size="0.01 0.0147203" quat="0.19509 0 -0.980785 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_061" pos="0.2870821007196626 0 -0.08708540317633874">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_061_radial" type="slide" stiffness="56813.739644762914" axis="0.9569403357322088 0 -0.2902846772544625" />
-        <joint name="node_061_tangential" type="slide" stiffness="19105.792072347176" axis="0.2902846772544625 0 0.9569403357322088" />
+        <joint name="node_061_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9569403357322088 0 -0.2902846772544625" />
+        <joint name="node_061_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.2902846772544625 0 0.9569403357322088" />
         <geom name="tread_061" size="0.01 0.0147203" quat="0.14673 0 -0.989177 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_062" pos="0.29423558412096906 0 -0.05852709660483861">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_062_radial" type="slide" stiffness="56813.739644762914" axis="0.9807852804032303 0 -0.19509032201612872" />
-        <joint name="node_062_tangential" type="slide" stiffness="19105.792072347176" axis="0.19509032201612872 0 0.9807852804032303" />
+        <joint name="node_062_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9807852804032303 0 -0.19509032201612872" />
+        <joint name="node_062_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.19509032201612872 0 0.9807852804032303" />
         <geom name="tread_062" size="0.01 0.0147203" quat="0.0980171 0 -0.995185 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
       <body name="node_063" pos="0.2985554180016591 0 -0.029405142098868152">
         <inertial pos="0 0 0" mass="0.11241168293258658" diaginertia="9.002302274851305e-08 9.002302274851305e-08 9.002302274851305e-08" />
-        <joint name="node_063_radial" type="slide" stiffness="56813.739644762914" axis="0.9951847266721969 0 -0.0980171403295605" />
-        <joint name="node_063_tangential" type="slide" stiffness="19105.792072347176" axis="0.0980171403295605 0 0.9951847266721969" />
+        <joint name="node_063_radial" type="slide" stiffness="56813.739644762914" damping="59.01848973409815" axis="0.9951847266721969 0 -0.0980171403295605" />
+        <joint name="node_063_tangential" type="slide" stiffness="19105.792072347176" damping="58.94307383895332" axis="0.0980171403295605 0 0.9951847266721969" />
         <geom name="tread_063" size="0.01 0.0147203" quat="0.0490677 0 -0.998795 0" type="capsule" contype="0" conaffinity="0" group="2" priority="1" solref="0.0005" solimp="0.01 0.95 0.0003" rgba="0.12 0.12 0.12 1" />
       </body>
     </body>
@@ -781,4 +781,70 @@
       <joint joint="node_000_tangential" coef="0.7062550401009887" />
     </fixed>
   </tendon>
+  <equality>
+    <tendon name="sms_elem_000_k0" tendon1="elem_000_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_001_k0" tendon1="elem_001_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_002_k0" tendon1="elem_002_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_003_k0" tendon1="elem_003_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_004_k0" tendon1="elem_004_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_005_k0" tendon1="elem_005_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_006_k0" tendon1="elem_006_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_007_k0" tendon1="elem_007_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_008_k0" tendon1="elem_008_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_009_k0" tendon1="elem_009_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_010_k0" tendon1="elem_010_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_011_k0" tendon1="elem_011_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_012_k0" tendon1="elem_012_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_013_k0" tendon1="elem_013_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_014_k0" tendon1="elem_014_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_015_k0" tendon1="elem_015_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_016_k0" tendon1="elem_016_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_017_k0" tendon1="elem_017_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_018_k0" tendon1="elem_018_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_019_k0" tendon1="elem_019_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_020_k0" tendon1="elem_020_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_021_k0" tendon1="elem_021_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_022_k0" tendon1="elem_022_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_023_k0" tendon1="elem_023_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_024_k0" tendon1="elem_024_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_025_k0" tendon1="elem_025_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_026_k0" tendon1="elem_026_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_027_k0" tendon1="elem_027_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_028_k0" tendon1="elem_028_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_029_k0" tendon1="elem_029_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_030_k0" tendon1="elem_030_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_031_k0" tendon1="elem_031_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_032_k0" tendon1="elem_032_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_033_k0" tendon1="elem_033_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_034_k0" tendon1="elem_034_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_035_k0" tendon1="elem_035_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_036_k0" tendon1="elem_036_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_037_k0" tendon1="elem_037_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_038_k0" tendon1="elem_038_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_039_k0" tendon1="elem_039_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_040_k0" tendon1="elem_040_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_041_k0" tendon1="elem_041_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_042_k0" tendon1="elem_042_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_043_k0" tendon1="elem_043_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_044_k0" tendon1="elem_044_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_045_k0" tendon1="elem_045_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_046_k0" tendon1="elem_046_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_047_k0" tendon1="elem_047_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_048_k0" tendon1="elem_048_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_049_k0" tendon1="elem_049_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_050_k0" tendon1="elem_050_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_051_k0" tendon1="elem_051_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_052_k0" tendon1="elem_052_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_053_k0" tendon1="elem_053_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_054_k0" tendon1="elem_054_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_055_k0" tendon1="elem_055_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_056_k0" tendon1="elem_056_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_057_k0" tendon1="elem_057_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_058_k0" tendon1="elem_058_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_059_k0" tendon1="elem_059_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_060_k0" tendon1="elem_060_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_061_k0" tendon1="elem_061_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_062_k0" tendon1="elem_062_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+    <tendon name="sms_elem_063_k0" tendon1="elem_063_k0" polycoef="0 0 0 0 0" solref="0 -9.083388592879405" solimp="0.998466416399246 0.998466416399246 0.001 0.5 2" />
+  </equality>
 </mujoco>

@@ -18,6 +18,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from tyremjc import _naming as names
 from tyremjc._atomic import write_text
 from tyremjc.build.config import Integrator
 from tyremjc.build.config import Pretension
@@ -26,6 +27,7 @@ from tyremjc.build.config import RimParams
 from tyremjc.build.config import TreadParams
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.formulation import Formulation
+from tyremjc.build.rig_drive import RigDrive
 from tyremjc.build.scene import Cleat
 from tyremjc.build.scene import Drum
 from tyremjc.build.scene import Floor
@@ -148,12 +150,19 @@ def to_xml(spec: mujoco.MjSpec) -> str:
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
-def scene_xml(params: TyreParams, config: TyreModelConfig, model_file: str = "tyre.xml") -> str:
+def scene_xml(
+    params: TyreParams,
+    config: TyreModelConfig,
+    model_file: str = "tyre.xml",
+    *,
+    drive: RigDrive | None = None,
+) -> str:
     """Returns a Menagerie-style scene.xml that includes ``model_file``.
 
     The scene (ground elements, light, camera, offscreen buffer) is what
     :func:`tyremjc.build.tyre.build_spec` adds for ``config.scene``; the included tyre file
-    is written with ``scene=None``.
+    is written with ``scene=None``. ``drive`` adds a drum rig's actuators
+    (:class:`tyremjc.build.rig_drive.RigDrive`), so that the scene rolls in MuJoCo's own loop.
     """
     spec = mujoco.MjSpec()
     spec.modelname = "scene"
@@ -169,6 +178,27 @@ def scene_xml(params: TyreParams, config: TyreModelConfig, model_file: str = "ty
         if child.tag == "compiler":
             root.remove(child)
     root.insert(0, ET.Element("include", {"file": model_file}))
+    drum = (config.scene or Scene()).drum
+    if drum is not None:  # MjSpec.to_xml leaves out a body's own inertial; the drum moves
+        body = root.find(f".//body[@name='{names.DRUM}']")
+        inertial = {
+            "pos": "0 0 0",
+            "mass": _num(drum.mass),
+            "diaginertia": _fmt([0.5 * drum.inertia, drum.inertia, 0.5 * drum.inertia]),
+        }
+        body.insert(0, ET.Element("inertial", inertial))
+    if config.rim is RimMount.ROLL:  # a camera that keeps the rolling wheel in view
+        world = root.find("worldbody")
+        side = world.find("camera[@name='side']")
+        follow = ET.Element("camera", {"name": "follow", "mode": "trackcom"})
+        for key in ("pos", "quat"):
+            if side is not None and key in side.attrib:
+                follow.set(key, side.get(key))
+        world.insert(0, follow)
+        for light in world.findall("light"):  # lit wherever the wheel has rolled to
+            light.set("mode", "trackcom")
+    if drive is not None:
+        root.append(drive.actuators(params, config))
     ET.indent(root, space="  ")
     return ET.tostring(root, encoding="unicode") + "\n"
 
@@ -248,6 +278,7 @@ def save_model_dir(
     config: TyreModelConfig,
     *,
     readme: str | None = None,
+    drive: RigDrive | None = None,
 ) -> None:
     """Writes a Menagerie-style model folder: tyre.xml, scene.xml, params.json, README.md.
 
@@ -257,13 +288,14 @@ def save_model_dir(
         config: Model configuration; the tyre is written with ``scene=False`` and the scene
             in scene.xml.
         readme: README text; a generated description if None.
+        drive: A drum rig's drive for scene.xml (:func:`scene_xml`).
     """
     # Everything is built before the first file is written, and each file is written
     # atomically: a failed build leaves the folder as it was.
     tyre_config = config.replace(scene=None)
     files = {
         "tyre.xml": to_xml(build_spec(params, tyre_config)),
-        "scene.xml": scene_xml(params, config),
+        "scene.xml": scene_xml(params, config, drive=drive),
         "params.json": json.dumps(
             {"tyre": params.to_dict(), "model": config_to_dict(config)}, indent=2
         )

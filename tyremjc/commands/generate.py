@@ -7,6 +7,8 @@ import os
 
 from tyremjc import model as tyre_model
 from tyremjc.build import mjcf_io
+from tyremjc.build.config import RimMount
+from tyremjc.build.rig_drive import RigDrive
 from tyremjc.commands import add_belt_arguments
 from tyremjc.commands import add_params_argument
 from tyremjc.commands import add_pretension_argument
@@ -31,9 +33,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--rim",
         type=choice,
-        choices=("fixed", "free", "rig"),
+        choices=("fixed", "free", "rig", "roll"),
         default="fixed",
-        help="rim mounting (default fixed)",
+        help="rim mounting (default fixed; roll: the rolling rig's road slide, vertical "
+        "slide and spin hinge)",
     )
     p.add_argument("--contact", action="store_true", help="tread-floor contact on")
     p.add_argument(
@@ -42,6 +45,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="stiffness-proportional damping beta [s] (default 0)",
     )
+    p.add_argument(
+        "--sidewall-damping",
+        type=float,
+        default=0.0,
+        help="sidewall damping [N s/m^2] (default 0; the simulations use 2000)",
+    )
+    p.add_argument(
+        "--drive",
+        action="store_true",
+        help="with --rim roll and a folder -o: actuators in scene.xml that take the axle "
+        "to --speed-kmh under --load-n with no Python (tyremjc.build.rig_drive)",
+    )
+    p.add_argument("--speed-kmh", type=float, default=60.0, help="--drive: road speed (60)")
+    p.add_argument("--load-n", type=float, default=3000.0, help="--drive: axle load [N] (3000)")
     p.add_argument(
         "--timestep",
         type=float,
@@ -77,18 +94,26 @@ def run(args: argparse.Namespace) -> int:
         rim=args.rim,
         contact=args.contact,
         damping=args.damping,
+        sidewall_damping=args.sidewall_damping,
         timestep=args.timestep,
         formulation=args.formulation,
     )
+    drive = None
+    if args.drive:
+        if config.rim is not RimMount.ROLL:
+            raise ValueError(f"--drive needs --rim roll, got --rim {config.rim.value}.")
+        drive = RigDrive(speed=args.speed_kmh / 3.6, load=args.load_n)
     out = args.output
     # The path is checked before the build, and the file written only once the XML is made
     # (atomically): a failed build leaves no empty file behind.
     if out.endswith(("/", os.sep)) or os.path.isdir(out):
         check_output_dir(out, "-o")
         with mujoco_build_errors():
-            mjcf_io.save_model_dir(out, params, config)
+            mjcf_io.save_model_dir(out, params, config, drive=drive)
         target = os.path.join(out, "scene.xml")
     else:
+        if drive is not None:
+            raise ValueError("--drive writes scene.xml: give a folder -o DIR/.")
         if not out.endswith(".xml"):
             raise ValueError(f"-o must be a .xml file or a folder, got {out!r}.")
         check_output_file(out, "-o", (".xml",))

@@ -1,0 +1,85 @@
+"""The rig's drive as actuators: a rolling scene with no Python (tyremjc.build.rig_drive)."""
+
+import os
+
+import mujoco
+import numpy as np
+import pytest
+
+from tyremjc import cli
+from tyremjc.build import mjcf_io
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.build.rig_drive import RigDrive
+from tyremjc.build.scene import Drum
+from tyremjc.build.scene import Scene
+from tyremjc.params import TyreParams
+
+_ROLL = TyreModelConfig(m=64, rim="roll", contact=True, formulation="sms")
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"speed": 0.0}, r"speed must be in \(0, inf\)"),
+        ({"load": -1.0}, r"load must be in \(0, inf\)"),
+        ({"spin_up": float("nan")}, r"spin_up must be finite, got nan"),
+    ],
+)
+def test_bad_fields_are_refused_with_their_range(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        RigDrive(**kwargs)
+
+
+def test_needs_the_roll_mount_and_a_load_above_the_weight():
+    params = TyreParams()
+    with pytest.raises(ValueError, match="needs rim='roll'"):
+        RigDrive().actuators(params, _ROLL.replace(rim="free"))
+    with pytest.raises(ValueError, match=r"load must exceed the wheel's weight \(1"):
+        RigDrive(load=50.0).actuators(params, _ROLL)
+
+
+def test_drum_scene_spins_the_drum_up_to_the_road_speed(tmp_path):
+    # The drum's servo alone (time constant 10 ms with its 250 kg m^2): after 0.1 s the
+    # surface moves at V (tyre friction holds it back by a fraction of a percent).
+    config = _ROLL.replace(m=16, scene=Scene(ground=(Drum(),)))
+    mjcf_io.save_model_dir(tmp_path, TyreParams(), config, drive=RigDrive(speed=10.0))
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml"))
+    assert {model.actuator(i).name for i in range(model.nu)} == {
+        "axle_load",
+        "road_hold",
+        "drum_drive",
+    }
+    drum = model.body("drum")
+    assert model.body_mass[drum.id] == 500.0 and model.body_inertia[drum.id][1] == 250.0
+    data = mujoco.MjData(model)
+    for _ in range(round(0.1 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    surface = data.qvel[model.joint("drum_spin").dofadr[0]] * 1.0  # radius 1 m
+    assert surface == pytest.approx(10.0, rel=0.01)
+    assert abs(data.qvel[model.joint("rim_road").dofadr[0]]) < 0.05  # the axle is held
+    assert np.all(np.isfinite(data.qpos))
+
+
+def test_generate_drive_writes_a_scene_that_rolls(capsys, tmp_path):
+    out = str(tmp_path / "rolling") + os.sep
+    argv = ["generate", "-m", "64", "--rim", "roll", "--contact", "--formulation", "sms"]
+    argv += ["--drive", "--speed-kmh", "36", "--load-n", "2500", "-o", out]
+    assert cli.main(argv) == 0
+    model = mujoco.MjModel.from_xml_path(os.path.join(out, "scene.xml"))
+    data = mujoco.MjData(model)
+    for _ in range(round(0.3 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    assert data.qvel[model.joint("rim_road").dofadr[0]] == pytest.approx(10.0, rel=0.01)
+
+
+@pytest.mark.parametrize(
+    ("extra", "target", "match"),
+    [
+        (["--drive"], "dir/", "--drive needs --rim roll"),
+        (["--rim", "roll", "--drive"], "x.xml", "--drive writes scene.xml"),
+    ],
+)
+def test_generate_drive_bad_use_exits_2(capsys, tmp_path, extra, target, match):
+    argv = ["generate", "-m", "16", *extra, "-o", str(tmp_path / target)]
+    assert cli.main(argv) == 2
+    assert match in capsys.readouterr().err
