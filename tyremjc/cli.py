@@ -28,6 +28,7 @@ COMMANDS = (
     "roll",
     "slip_curve",
     "cleat",
+    "quarter_car",
     "sweep",
     "render_modes",
     "render",

@@ -26,6 +26,7 @@ Example::
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from collections.abc import Sequence
 
@@ -268,10 +269,16 @@ class RoadProfile:
         """X of the last height [m]."""
         return self.x_start + self.spacing * (len(self.heights) - 1)
 
+    @functools.cached_property
+    def _grid(self) -> tuple[np.ndarray, np.ndarray]:
+        """The sample positions and heights as arrays (built once: the tread asks often)."""
+        z = np.asarray(self.heights, dtype=float)
+        return self.x_start + self.spacing * np.arange(z.size), z
+
     def surface_height(self, x: np.ndarray) -> np.ndarray:
         """Road height at x by linear interpolation (the ends held outside) [m]."""
-        grid = self.x_start + self.spacing * np.arange(len(self.heights))
-        return np.interp(np.asarray(x, dtype=float), grid, self.heights)
+        grid, z = self._grid
+        return np.interp(np.asarray(x, dtype=float), grid, z)
 
     def add_to(self, spec: mujoco.MjSpec, contact: bool) -> None:
         """Adds the height field and its geom to ``spec``."""

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
+from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.scene import Drum
 from tyremjc.build.scene import Floor
 from tyremjc.build.scene import Scene
@@ -22,8 +23,10 @@ from tyremjc.viz.video import VIDEO_SUFFIXES
 __all__ = [
     "VIDEO_FPS",
     "add_rig_arguments",
+    "add_tyre_arguments",
     "check_outputs",
     "options_from_args",
+    "tyre_from_args",
     "write_roll_video",
 ]
 
@@ -39,6 +42,16 @@ def add_rig_arguments(p: argparse.ArgumentParser, *, duration: float = 0.6) -> N
     p.add_argument(
         "--drum-diameter", type=float, default=2.0, help="drum diameter [m] (default 2.0)"
     )
+    add_tyre_arguments(p)
+    p.add_argument(
+        "--duration", type=float, default=duration, help=f"simulated time [s] ({duration:g})"
+    )
+    p.add_argument("--window", type=float, default=0.2, help="final averaging window [s] (0.2)")
+    add_pretension_argument(p)
+
+
+def add_tyre_arguments(p: argparse.ArgumentParser) -> None:
+    """The rig tyre's belt, -m, parameter file, formulation and timestep options."""
     add_belt_arguments(p, belt=ROLL_TYRE.belt.value, m=ROLL_TYRE.m)
     add_params_argument(p)
     p.add_argument(
@@ -48,10 +61,25 @@ def add_rig_arguments(p: argparse.ArgumentParser, *, duration: float = 0.6) -> N
     )
     p.add_argument("--timestep", type=float, default=None, help="timestep [s] (automatic)")
     p.add_argument(
-        "--duration", type=float, default=duration, help=f"simulated time [s] ({duration:g})"
+        "--sidewall-damping",
+        type=float,
+        default=ROLL_TYRE.sidewall_damping,
+        help=f"sidewall damping [N s/m^2] (default {ROLL_TYRE.sidewall_damping:g}; 200 lets "
+        "the loaded vertical mode ring, docs/rolling.md)",
     )
-    p.add_argument("--window", type=float, default=0.2, help="final averaging window [s] (0.2)")
-    add_pretension_argument(p)
+
+
+def tyre_from_args(args: argparse.Namespace, **changes: object) -> TyreModelConfig:
+    """:data:`~tyremjc.sim.rolling.ROLL_TYRE` with the options of :func:`add_tyre_arguments`."""
+    return ROLL_TYRE.replace(
+        pretension=config_pretension(args),
+        belt=args.belt,
+        m=args.m,
+        formulation=args.formulation,
+        timestep=args.timestep,
+        sidewall_damping=args.sidewall_damping,
+        **changes,
+    )
 
 
 def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions:
@@ -62,14 +90,7 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
     if args.road not in ("flat", "drum"):
         raise ValueError(f"--road must be one of ['flat', 'drum'], got {args.road!r}.")
     ground = (Floor(),) if args.road == "flat" else (Drum(diameter=args.drum_diameter),)
-    tyre = ROLL_TYRE.replace(
-        pretension=config_pretension(args),
-        belt=args.belt,
-        m=args.m,
-        formulation=args.formulation,
-        timestep=args.timestep,
-        scene=Scene(ground=ground),
-    )
+    tyre = tyre_from_args(args, scene=Scene(ground=ground))
     return RollOptions(
         tyre=tyre,
         speed=args.speed_kmh / 3.6,
@@ -88,8 +109,13 @@ def check_outputs(args: argparse.Namespace) -> None:
         check_output_dir(args.out, "--out")
 
 
-def write_roll_video(result: RollResult, path: str, speed: float, caption: str) -> None:
-    """Renders a roll's qpos frames with a camera that follows the axle along the road."""
+def write_roll_video(
+    result: RollResult, path: str, speed: float, caption: str, *, margin: float = 1.6
+) -> None:
+    """Renders a roll's qpos frames with a camera that follows the axle along the road.
+
+    ``margin``: the view's half-height in outer tyre radii (taller for a quarter car's body).
+    """
     from tyremjc.viz import render  # the OpenGL stack loads only for a video
 
     frames = render.render_trajectory(
@@ -98,7 +124,7 @@ def write_roll_video(result: RollResult, path: str, speed: float, caption: str) 
         result.qpos_time,
         VIDEO_FPS,
         speed,
-        options=render.RenderOptions(track="rim_x", margin=1.6),
+        options=render.RenderOptions(track="rim_x", margin=margin),
         caption=caption,
     )
     render.write_video(path, frames, VIDEO_FPS)

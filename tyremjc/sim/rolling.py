@@ -24,6 +24,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from typing import Protocol
 
 import mujoco
 import numpy as np
@@ -37,6 +38,7 @@ from tyremjc.build.config import RimMount
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.scene import Drum
 from tyremjc.build.scene import Floor
+from tyremjc.build.scene import RoadProfile
 from tyremjc.build.scene import Scene
 from tyremjc.build.tyre import build_spec
 from tyremjc.errors import SimulationDivergedError
@@ -44,7 +46,7 @@ from tyremjc.params import TyreParams
 from tyremjc.sim import stepping
 from tyremjc.sim.tread import BrushTread
 
-__all__ = ["MIN_M", "ROLL_TYRE", "RollOptions", "RollResult", "roll", "roll_model"]
+__all__ = ["MIN_M", "ROLL_TYRE", "RigHook", "RollOptions", "RollResult", "roll", "roll_model"]
 
 #: The tyre of the rolling rig: beam+string m = 64 on a 10 kg rim, beta = 2e-6 s, sidewall
 #: damping 2000 N s/m^2 (the drop's), the ``sms`` formulation, a flat road.
@@ -151,12 +153,38 @@ class RollOptions:
         return dataclasses.replace(self, tyre=self.tyre.replace(**changes))
 
 
+class RigHook(Protocol):
+    """Extra bodies and forces on the rig (the quarter car's sprung mass, sim/quarter_car.py).
+
+    ``edit_spec`` adds to the spec before it compiles, ``start`` sets its initial state after
+    the rig's, and ``apply`` adds its generalised forces to the rig's (the tread's and the
+    load's, ``qfrc`` (nv,) [N, N m], in place) before every step; ``record`` is True at the
+    steps the rig records.
+    """
+
+    def edit_spec(self, spec: mujoco.MjSpec) -> None:
+        """Adds bodies, joints, tendons or geoms to the rig's spec."""
+
+    def start(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Sets the initial state of what ``edit_spec`` added."""
+
+    def apply(
+        self, model: mujoco.MjModel, data: mujoco.MjData, qfrc: np.ndarray, record: bool
+    ) -> None:
+        """Adds generalised forces to ``qfrc`` (and records its own series)."""
+
+
 def _scene(config: TyreModelConfig) -> Scene:
     return config.scene if config.scene is not None else Scene(ground=(Floor(),))
 
 
-def roll_model(params: TyreParams, options: RollOptions) -> mujoco.MjModel:
-    """The rig's model: the tyre on the ``roll`` mount, its servos, MuJoCo contact off."""
+def roll_model(
+    params: TyreParams, options: RollOptions, *, hook: RigHook | None = None
+) -> mujoco.MjModel:
+    """The rig's model: the tyre on the ``roll`` mount, its servos, MuJoCo contact off.
+
+    ``hook.edit_spec`` (if given) edits the spec last, before it compiles.
+    """
     tyre = options.tyre
     scene = _scene(tyre)
     drum = scene.drum
@@ -188,6 +216,8 @@ def roll_model(params: TyreParams, options: RollOptions) -> mujoco.MjModel:
             name="drum_servo", target=names.DRUM_JOINT, trntype=mujoco.mjtTrn.mjTRN_JOINT
         )
         act.set_to_velocity(kv=_SERVO_GAIN * drum.radius**2)
+    if hook is not None:
+        hook.edit_spec(spec)
     return spec.compile()
 
 
@@ -322,6 +352,7 @@ def roll(
     options: RollOptions | None = None,
     *,
     progress: bool | str = False,
+    hook: RigHook | None = None,
 ) -> RollResult:
     """Rolls the tyre on the rig until ``options.duration``.
 
@@ -329,6 +360,8 @@ def roll(
         params: Tyre parameters (Table 1 if None).
         options: What to simulate (free rolling at 60 km/h, 3 kN, if None).
         progress: Show a progress bar (tqdm on stderr); a string is its label.
+        hook: Extra bodies and forces (:class:`RigHook`); their mass counts in the weight
+            the free axle's load is measured against.
 
     Returns:
         The time series and the steady values.
@@ -339,7 +372,7 @@ def roll(
     params = params or TyreParams()
     options = options or RollOptions()
     tyre = options.tyre
-    model = roll_model(params, options)
+    model = roll_model(params, options, hook=hook)
     data = mujoco.MjData(model)
     scene = _scene(tyre)
     tread = BrushTread(model, params, tyre.m, tyre.belt.dofs_per_node, tyre.tread, scene)
@@ -366,6 +399,8 @@ def roll(
         drum_dof = int(joint(names.DRUM_JOINT).dofadr[0])
         data.qvel[drum_dof] = options.speed / drum.radius
         data.ctrl[actuator["drum_servo"]] = options.speed / drum.radius
+    if hook is not None:
+        hook.start(model, data)
     fixed_height = None
     if options.axle == "fixed":
         target = options.axle_height
@@ -406,8 +441,11 @@ def roll(
                 * (1.0 - math.cos(math.pi * ramp))
                 * (fixed_height - unloaded - (options.load - weight) / _HEIGHT_GAIN)
             )
+        recording = k % every == 0 and counter["rec"] < n_rec
+        if hook is not None:
+            hook.apply(model, data, q, recording)
         data.qfrc_applied[:] = q
-        if k % every == 0 and counter["rec"] < n_rec:
+        if recording:
             r = counter["rec"]
             st = tread.state
             rec["t"][r] = t
@@ -459,7 +497,9 @@ def roll(
     n = counter["rec"]
     series = {k: v[:n] for k, v in rec.items()}
     late = series["t"] >= options.duration - options.window
-    lift = series["z"][late].max() - unloaded if np.any(late) else 0.0
+    # Above the road under the axle (x = V t): a road profile lifts the whole wheel.
+    road_z = _profile_height(scene, options.speed * series["t"][late])
+    lift = (series["z"][late] - road_z).max() - unloaded if np.any(late) else 0.0
     if not np.all(np.isfinite(series["fz"])) or lift > tyre.tread.radius:
         raise SimulationDivergedError(
             f"rolling left the road: the axle rose {lift * 1e3:.1f} mm above the unloaded "
@@ -493,6 +533,14 @@ def roll(
         final_qvel=data.qvel.copy(),
     )
     return dataclasses.replace(result, steady=_is_steady(result))
+
+
+def _profile_height(scene: Scene, x: np.ndarray) -> np.ndarray:
+    """Height of the scene's road profiles at x (0 where there are none, or on a drum) [m]."""
+    profiles = [e for e in scene.ground if isinstance(e, RoadProfile)]
+    if not profiles or scene.drum is not None:
+        return np.zeros(np.shape(x))
+    return np.max([p.surface_height(x) for p in profiles], axis=0)
 
 
 def _drum_mass(model: mujoco.MjModel, drum: Drum | None) -> float:
