@@ -84,6 +84,8 @@ def test_demo_end_to_end(gl, tmp_path, capsys):
     assert summary["modes"]["max_rel_diff_fe_lumped"] < 1e-9
     assert summary["drop"]["peak_force_n"] > 0
     assert 0.8 < summary["inflation"]["radial_stiffness"] / 1.929e6 < 1.0
-    for name in ("modes.mp4", "inflation.mp4", "drop.mp4", "ring.json", "drop.json"):
+    assert summary["cleat"]["fz_peak_n"] > summary["cleat"]["fz_static_n"]
+    names = ("modes.mp4", "inflation.mp4", "drop.mp4", "cleat.mp4", "ring.json", "drop.json")
+    for name in (*names, "cleat.json"):
         assert (tmp_path / name).stat().st_size > 100
     assert len(video.read_video(tmp_path / "modes.mp4")) == 60

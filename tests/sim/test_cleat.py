@@ -39,6 +39,24 @@ def test_longitudinal_ringing_is_the_loaded_rotational_mode(params, default):
     assert default.summary()["fx_dominant_hz"] == pytest.approx(predicted, rel=0.03)
 
 
+def test_vertical_ringing_is_the_loaded_vertical_mode(params, default):
+    # With the default sidewall damping (2000 N s/m^2) the loaded vertical mode is heavily
+    # damped (measured 87.4 Hz, zeta 0.43): after the cleat Fz moves by under 1 N (of a
+    # 2.5 kN excursion), no ringing. A tenth of it (zeta 0.044) lets Fz ring: measured
+    # 94.0 Hz against the loaded mode's 96.8 Hz (2.9 %; the issue asks 10 %).
+    heavy = loaded_modes.vertical_mode(
+        loaded_modes.loaded_modes(params, rolling.RollOptions(speed=40 / 3.6))
+    )
+    assert 80.0 < heavy[0] < 95.0 and heavy[1] > 0.3
+    f, amp = default.spectrum("fz")
+    assert amp[f > 20].max() < 2.0  # N
+    rig = rolling.RollOptions(speed=40 / 3.6).with_tyre(sidewall_damping=200.0)
+    light = loaded_modes.vertical_mode(loaded_modes.loaded_modes(params, rig))
+    assert light[1] < 0.06
+    ringing = cleat.cleat_test(params, cleat.CleatOptions(rig=rig)).summary()["fz_dominant_hz"]
+    assert ringing == pytest.approx(light[0], rel=0.09)
+
+
 def test_peak_forces_converge_in_m(params):
     # The issue's bound: m = 128 against 256 within 5 % (measured 0.7 % Fz, 0.2 % Fx).
     runs = {

@@ -1,25 +1,35 @@
-"""``tyremjc cleat``: the rolling tyre over a cleat (SAE J2730 style), axle forces, spectra."""
+"""``tyremjc cleat``: the rolling tyre over a cleat (SAE J2730 style), axle forces, spectra.
+
+``--video`` renders the pass with a camera fixed to the road at the cleat, in slow motion,
+with the axle Fz and Fx beside it (:mod:`tyremjc.viz.cleat_video`); ``--still`` writes its
+frame at the largest Fz as PNG.
+"""
 
 from __future__ import annotations
 
 import argparse
 import csv
 import json
+import math
 import pathlib
+import sys
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from tyremjc._atomic import atomic_path
 from tyremjc.build.scene import Cleat
+from tyremjc.commands import check_output_file
 from tyremjc.commands import params_from_args
 from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
-from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import options_from_args
-from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import cleat as cleat_sim
+
+if TYPE_CHECKING:
+    from tyremjc.viz.cleat_video import CleatVideoSettings
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -40,8 +50,31 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--after", type=float, default=0.25, help="ringing after the cleat [s]")
     add_rig_arguments(p)
     p.set_defaults(speed_kmh=40.0)
-    p.add_argument("--video", metavar="PATH", default=None, help="render the pass (MP4, GIF)")
-    p.add_argument("--video-speed", type=float, default=0.05, help="playback speed (0.05)")
+    p.add_argument(
+        "--video",
+        metavar="PATH",
+        default=None,
+        help="render the pass (MP4, GIF): a camera fixed to the road at the cleat, axle Fz "
+        "and Fx beside it",
+    )
+    p.add_argument(
+        "--still", metavar="PATH", default=None, help="the video's frame at the Fz peak (PNG)"
+    )
+    p.add_argument(
+        "--video-speed",
+        type=float,
+        default=0.01,
+        help="playback speed: simulated s per video s (0.01: 100x slower)",
+    )
+    p.add_argument("--video-fps", type=float, default=25.0, help="video frame rate [1/s] (25)")
+    p.add_argument("--video-width", type=int, default=640, help="frame width [px] (640)")
+    p.add_argument("--video-height", type=int, default=360, help="frame height [px] (360)")
+    p.add_argument(
+        "--magnify",
+        type=float,
+        default=1.0,
+        help="factor on the belt's deformation relative to the rim in the video (1: true)",
+    )
     p.add_argument("--out", metavar="DIR", default=None, help="write series, spectra, plot")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(run=run)
@@ -95,21 +128,84 @@ def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -
     return [str(p) for p in (*paths, summary_path, plot)]
 
 
+def _video_settings(args: argparse.Namespace) -> CleatVideoSettings | None:
+    """The video settings of the command line (None without --video or --still)."""
+    if args.video is None and args.still is None:
+        return None
+    for flag, value in (
+        ("--video-speed", args.video_speed),
+        ("--video-fps", args.video_fps),
+        ("--magnify", args.magnify),
+    ):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
+    for flag, value in (("--video-width", args.video_width), ("--video-height", args.video_height)):
+        if value < 16 or value % 2:
+            raise ValueError(f"{flag} must be an even integer >= 16 [px], got {value!r}.")
+    if args.still is not None:
+        check_output_file(args.still, "--still", (".png",))
+    from tyremjc.viz import cleat_video
+
+    return cleat_video.CleatVideoSettings(
+        width=args.video_width,
+        height=args.video_height,
+        fps=args.video_fps,
+        speed=args.video_speed,
+        magnify=args.magnify,
+    )
+
+
+def _gl_ok() -> bool:
+    from tyremjc.viz import render  # the OpenGL stack loads only for a video
+
+    try:
+        render.check_gl()
+    except render.GLUnavailableError as e:
+        print(f"tyremjc cleat: error: {e}", file=sys.stderr)
+        return False
+    return True
+
+
+def write_video(
+    result: cleat_sim.CleatResult, args: argparse.Namespace, settings: CleatVideoSettings
+) -> list[str]:
+    """The pass video (``--video``) and its frame at the Fz peak (``--still``), atomically."""
+    from tyremjc.viz import cleat_video
+    from tyremjc.viz import video
+
+    written = []
+    if args.video is not None:
+        frames = cleat_video.cleat_frames(result, settings)
+        video.write_video(args.video, frames, settings.fps)
+        written.append(args.video)
+    if args.still is not None:
+        video.write_image(args.still, cleat_video.cleat_peak_frame(result, settings))
+        written.append(args.still)
+    return written
+
+
 def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     check_outputs(args)
+    settings = _video_settings(args)
     for flag, value in (("--height-mm", args.height_mm), ("--length-mm", args.length_mm)):
         if not (np.isfinite(value) and value > 0):
             raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
     if args.shape not in ("box", "cylinder"):
         raise ValueError(f"--shape must be one of ['box', 'cylinder'], got {args.shape!r}.")
     if args.road != "flat":
-        raise ValueError("--road must be 'flat' for a cleat (a cleat on a drum is not built yet).")
+        raise ValueError(
+            "--road must be 'flat' for a cleat: a cleat on a drum is not available (a "
+            "prototype gave axle Fx peaks 58 % below the flat road's even on a 40 m drum, "
+            "unexplained; see docs/rolling.md)."
+        )
     params = params_from_args(args)
     _, params = pretension_from_args(args, params)
     fields = {}
-    if args.video is not None:
-        fields["qpos_interval"] = args.video_speed / VIDEO_FPS
+    if settings is not None:
+        if not _gl_ok():
+            return 4
+        fields["qpos_interval"] = settings.qpos_interval
     rig = options_from_args(args, **fields)
     options = cleat_sim.CleatOptions(
         rig=rig,
@@ -126,14 +222,8 @@ def run(args: argparse.Namespace) -> int:
     )
     if args.out is not None:
         summary["out"] = write_outputs(result, pathlib.Path(args.out), stem)
-    if args.video is not None:
-        write_roll_video(
-            result.roll,
-            args.video,
-            args.video_speed,
-            f"cleat {args.height_mm:g} x {args.length_mm:g} mm, {args.speed_kmh:g} km/h",
-        )
-        summary["video"] = args.video
+    if settings is not None:
+        summary["video"] = write_video(result, args, settings)
     if args.json:
         print_json(summary)
         return 0
@@ -156,6 +246,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"  {name:<18} {value}")
     for path in summary.get("out", []):
         print(f"  wrote {path}")
-    if "video" in summary:
-        print(f"  wrote {summary['video']}")
+    for path in summary.get("video", []):
+        print(f"  wrote {path}")
     return 0

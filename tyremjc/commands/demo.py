@@ -6,10 +6,13 @@
 3. the dynamic inflation at 220 kPa with the string sidewall, and its video;
 4. a drop onto the ground, and its video;
 5. free rolling on the test rig (60 km/h, 3 kN, the brush tread);
-6. a mode animation (a mosaic of the lowest distinct modes).
+6. a short cleat pass (40 km/h, 3 kN, the 10 x 20 mm cleat, m = 64, the axle held);
+7. the renders: a mode animation (a mosaic of the lowest distinct modes), the inflation,
+   the drop and the cleat pass (a camera fixed to the road, the axle forces beside it).
 
 Prints a summary and writes ``summary.json`` with every number; ``drop.json`` holds the
-same keys and numbers as ``tyremjc drop --json``. The output folder, OpenGL and the size
+same keys and numbers as ``tyremjc drop --json``, ``cleat.json`` those of ``tyremjc cleat
+--json`` (for its shorter lead and ringing). The output folder, OpenGL and the size
 of the runs are checked before the first step; every file is written atomically.
 """
 
@@ -34,8 +37,10 @@ _DESCRIPTION = (
     "(eq. 3); (2) the MuJoCo beam+string tyre on a fixed rim, modes from mjd_transitionFD "
     "against the ring and the lumped FE twin; (3) the dynamic inflation at 220 kPa with the "
     "string sidewall, and its video; (4) a drop onto the ground, and its video; (5) free "
-    "rolling on the test rig (60 km/h, 3 kN); (6) a mode animation (a mosaic of the lowest "
-    "distinct modes). Writes summary.json with every number."
+    "rolling on the test rig (60 km/h, 3 kN); (6) a short cleat pass (40 km/h, 3 kN, "
+    "10 x 20 mm cleat); (7) renders: a mode animation (a mosaic of the lowest distinct "
+    "modes), the inflation, the drop and the cleat pass. Writes summary.json with every "
+    "number."
 )
 
 
@@ -57,7 +62,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _step(i: int, text: str) -> float:
-    print(f"\n[{i}/6] {text}", flush=True)
+    print(f"\n[{i}/7] {text}", flush=True)
     return time.perf_counter()
 
 
@@ -198,11 +203,36 @@ def run(args: argparse.Namespace) -> int:
     write_json("roll.json", summary_roll)
     summary["roll"] = summary_roll | {"wall_s": _done(start)}
 
-    # 6. Videos.
-    start = _step(6, "renders (EGL): mode animation, inflation, drop")
+    # 6. Cleat.
+    start = _step(6, "cleat pass: 40 km/h, 3 kN, 10 x 20 mm cleat, axle held (m = 64)")
+    from tyremjc.sim import cleat
+    from tyremjc.viz.cleat_video import CleatVideoSettings
+
+    # Small and slow enough to follow, few frames (about 25): a few seconds on a CPU.
+    cleat_video_settings = CleatVideoSettings(width=480, height=270, fps=12.0, speed=0.012)
+    # Short: the free roll that finds the held height, 0.2 s of lead, 0.05 s of ringing.
+    cleat_rig = rolling.RollOptions(
+        speed=40 / 3.6,
+        duration=0.3,
+        window=0.1,
+        qpos_interval=None if args.no_video else cleat_video_settings.qpos_interval,
+    )
+    passed = cleat.cleat_test(params, cleat.CleatOptions(rig=cleat_rig, lead=0.2, after=0.05))
+    summary_cleat = passed.summary()
+    print(
+        f"      axle Fz {summary_cleat['fz_static_n']:.0f} N static, peak "
+        f"{summary_cleat['fz_peak_n']:.0f} N; Fx {summary_cleat['fx_min_n']:.0f} to "
+        f"{summary_cleat['fx_peak_n']:.0f} N"
+    )
+    write_json("cleat.json", summary_cleat)
+    summary["cleat"] = summary_cleat | {"wall_s": _done(start)}
+
+    # 7. Videos.
+    start = _step(7, "renders (EGL): mode animation, inflation, drop, cleat pass")
     if args.no_video:
         print("      skipped (--no-video)")
     else:
+        from tyremjc.viz import cleat_video
         from tyremjc.viz import render
         from tyremjc.viz import sim_videos
         from tyremjc.viz import video
@@ -219,6 +249,7 @@ def run(args: argparse.Namespace) -> int:
                 25,
             ),
             ("drop.mp4", sim_videos.drop_frames(dropped)[0], 25),
+            ("cleat.mp4", cleat_video.cleat_frames(passed, cleat_video_settings), 12),
         ):
             path = os.path.join(out, name)
             video.write_video(path, frames_, fps)

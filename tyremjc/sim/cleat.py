@@ -36,7 +36,9 @@ class CleatOptions:
 
     Attributes:
         rig: The rolling rig: speed, load, tyre, timestep (its road is replaced here: a
-            floor with the cleat).
+            floor with the cleat). With ``axle='fixed'`` and ``rig.axle_height`` given the
+            axle is held there (no free roll first; the contact patch is taken as 80 mm
+            for placing the cleat).
         cleat: The cleat's height, length and shape (its position is set from ``lead``).
         axle: ``fixed`` (held at the loaded height, J2730) or ``free`` (the load on a slide).
         lead: Rolling time before the tyre reaches the cleat [s].
@@ -165,7 +167,10 @@ def cleat_test(
     options = options or CleatOptions()
     rig = options.rig
     height = None
-    if options.axle == "fixed":
+    if options.axle == "fixed" and rig.axle_height is not None:
+        height = rig.axle_height  # held where the caller says; the patch estimated
+        contact = 0.08
+    elif options.axle == "fixed":
         free = roll(params, rig.replace(axle="free", spin="free", qpos_interval=None))
         height = free.mean("axle_height")
         contact = free.mean("contact_length")
@@ -178,10 +183,11 @@ def cleat_test(
     t_free = (x_cleat + 0.5 * options.cleat.length + half) / rig.speed
     duration = t_free + options.after
     window = min(rig.window, 0.5 * options.after)
+    road = Scene(ground=(Floor(), cleat))
     run = roll(
         params,
         rig.replace(
-            tyre=rig.tyre.replace(scene=Scene(ground=(Floor(), cleat))),
+            tyre=rig.tyre.replace(scene=road),
             axle=options.axle,
             axle_height=height,
             spin="free",

@@ -27,7 +27,7 @@ from tyremjc.sim.rolling import roll
 from tyremjc.sim.tread import BrushTread
 from tyremjc.theory.spinning import solve_gyroscopic
 
-__all__ = ["LoadedModes", "dominant_modes", "loaded_modes"]
+__all__ = ["LoadedModes", "dominant_modes", "loaded_modes", "vertical_mode"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -179,3 +179,26 @@ def dominant_modes(modes: LoadedModes, *, f_min: float = 10.0, f_max: float = 40
         i = int(np.argmax(a))
         out[key] = (float(modes.freq_hz[i]), float(modes.damping_ratio[i]))
     return out
+
+
+def vertical_mode(
+    modes: LoadedModes, *, f_min: float = 20.0, ratio: float = 10.0
+) -> tuple[float, float]:
+    """The lowest loaded mode whose axle force is mostly vertical (the tyre's vertical mode).
+
+    Args:
+        modes: The loaded modes.
+        f_min: Lowest frequency considered [Hz] (the wheel's spin is at 0).
+        ratio: The mode's vertical axle force must exceed ``ratio`` times its longitudinal.
+
+    Returns:
+        (damped frequency [Hz], damping ratio [-]).
+
+    Raises:
+        ValueError: If no mode qualifies.
+    """
+    ok = (modes.freq_hz >= f_min) & (modes.hub_fz > ratio * modes.hub_fx)
+    if not np.any(ok):
+        raise ValueError(f"no loaded mode above {f_min:g} Hz carries a mostly vertical force.")
+    i = int(np.flatnonzero(ok)[np.argmin(modes.freq_hz[ok])])
+    return float(modes.freq_hz[i]), float(modes.damping_ratio[i])
