@@ -539,9 +539,10 @@ def test_fast_formulation_drop_settles_near_the_exact_one():
 def test_default_formulation_is_sms_and_reproduces_the_exact_drop(params):
     """The default drop formulation (issue 9) against the exact model at m = 32.
 
-    Measured: peak force +0.590 % (8644.9 vs 8594.2 N), maximum deflection +0.359 %,
-    static deflection -0.0083 %, settling 1.2 ms later; the contact-limited step
-    (2.2e-4 s) lets the tread penetrate 1.55 mm at this coarse m (0.31 mm at m = 64).
+    Measured (the 300 Hz band's step 2.387e-4 s): peak force +0.29 %, maximum deflection
+    +0.27 %; the tread penetrates 1.35 mm at this coarse m (0.29 mm at m = 64). Measured
+    with the 0.2 rule (step 2.2e-4 s): +0.590 %, +0.359 %, static deflection -0.0083 %,
+    settling 1.2 ms later, 1.55 mm.
     Tolerances: 1.0 %, 1.0 %, 2.5e-4 and 3 ms (1.7x, 2.8x, 3.0x, 2.5x); penetration 2 mm
     (1.3x).
     """

@@ -35,7 +35,7 @@ def test_free_rolling_is_steady_and_carries_the_load(free, params):
     # Vertical equilibrium: the road carries the load (the axle force plus the tyre's
     # weight, gravity on); measured 0.01 %.
     assert s["fz_n"] == pytest.approx(3000.0, rel=3e-4)
-    # The issue's bound: Fz ripple at most 1 % RMS of the load (measured 0.34 %).
+    # The issue's bound: Fz ripple at most 1 % RMS of the load (measured 0.43 %).
     assert s["fz_ripple_rms_n"] <= 0.01 * 3000.0
     assert s["rolling_resistance_n"] > 0
     # Free rolling: the servo holding the speed supplies the rolling resistance.
@@ -57,12 +57,12 @@ def test_effective_rolling_radius_is_the_belt_radius(free, params):
 def test_power_balance_closes(free):
     # Rolling resistance times V against the power the model's damping (sidewall, beta K
     # on tendons and sms rows) and the tread (radial damping, bristle damping, sliding)
-    # dissipate; measured 0.971 at m = 64 (0.974 at m = 256); the issue asks 5 %.
+    # dissipate; measured 0.971 at m = 64 (0.973 at m = 256); the issue asks 5 %.
     assert free.summary()["power_balance"] == pytest.approx(1.0, abs=0.05)
 
 
 def test_rolling_resistance_converged_in_m(params, free):
-    # The issue's bound: the default m within 5 % of m = 256 (measured 0.5 %).
+    # The issue's bound: the default m within 5 % of m = 256 (measured 0.9 %).
     fine = rolling.roll(params, rolling.RollOptions().with_tyre(m=256))
     rr, rr_fine = free.summary()["rolling_resistance_n"], fine.summary()["rolling_resistance_n"]
     assert rr == pytest.approx(rr_fine, rel=0.015)
@@ -87,7 +87,7 @@ def test_slip_curve_shape(params):
     free = rolling.roll(params, base)
     bound = brush_slip_stiffness(base.tyre.tread, free.mean("contact_length"))
     assert 0.8 * bound < c < bound
-    # Saturation at mu Fz (the issue asks 10 % at |kappa| = 0.2; measured 1.8 %, 0.8 %).
+    # Saturation at mu Fz (the issue asks 10 % at |kappa| = 0.2; measured 2.1 %, 1.0 %).
     mu_fz = base.tyre.tread.friction * 3000.0
     assert fx[0.2] == pytest.approx(mu_fz, rel=0.05)
     assert fx[-0.2] == pytest.approx(-mu_fz, rel=0.05)
