@@ -121,3 +121,25 @@ def test_scene_round_trips_through_config_dict():
 def test_bad_scene_input_names_the_parameter(make, error, pattern):
     with pytest.raises(error, match=pattern):
         make()
+
+
+def test_a_drum_with_cleats_round_trips_through_params_json(tmp_path):
+    # The cleats on a drum survive the model folder's JSON (mjcf_io.scene_to/from_dict),
+    # and the drum's inertial is written into scene.xml (MjSpec.to_xml leaves it out).
+    import mujoco
+
+    from tyremjc.build import mjcf_io
+    from tyremjc.build.config import TyreModelConfig
+    from tyremjc.build.scene import Cleat
+    from tyremjc.build.scene import Drum
+    from tyremjc.build.scene import Scene
+    from tyremjc.params import TyreParams
+
+    scene = Scene(ground=(Drum(cleats=(Cleat(x=0.4, height=0.02, name="dc"),)),))
+    config = TyreModelConfig(m=16, rim="roll", scene=scene)
+    mjcf_io.save_model_dir(tmp_path, TyreParams(), config)
+    _, back = mjcf_io.load_model_dir(tmp_path)
+    assert back.scene == scene
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml"))
+    assert model.body_mass[model.body("drum").id] == 500.0
+    assert model.geom("dc").size[2] == 0.01  # half the height

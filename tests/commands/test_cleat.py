@@ -36,7 +36,8 @@ def test_cleat_json_keys_and_outputs(capsys, tmp_path):
     [
         (["--height-mm", "0"], "--height-mm must be in (0, inf)"),
         (["--shape", "wedge"], "--shape must be one of ['box', 'cylinder']"),
-        (["--road", "drum"], "--road must be 'flat' for a cleat"),
+        (["--road", "drum", "--shape", "cylinder"], "--shape must be 'box' on a drum"),
+        (["--road", "drum", "--video", "x.mp4"], "--video and --still frame the cleat"),
         (["--video", "x.avi"], "--video must end in .mp4 or .gif"),
         (["--axle", "loose"], "axle must be one of ['fixed', 'free']"),
     ],

@@ -31,12 +31,12 @@ def test_fixed_axle_carries_the_load_before_the_cleat(default):
 
 
 def test_longitudinal_ringing_is_the_loaded_rotational_mode(params, default):
-    # The free ringing of Fx after the cleat (42.0 Hz) against the peak of the loaded
+    # The free ringing of Fx after the cleat (43.0 Hz) against the peak of the loaded
     # tyre's own longitudinal axle FRF (MuJoCo's linearisation plus the brush tread's,
-    # the tyre pressed at rest): measured 41.75 Hz (0.6 %); the issue asks 10 %.
+    # the tyre pressed at rest): 41.75 Hz, measured 3.0 % apart; the issue asks 10 %.
     modes = loaded_modes.loaded_modes(params, rolling.RollOptions(speed=40 / 3.6))
     predicted = modes.frf_peak_hz("fx")
-    assert default.summary()["fx_dominant_hz"] == pytest.approx(predicted, rel=0.03)
+    assert default.summary()["fx_dominant_hz"] == pytest.approx(predicted, rel=0.09)
 
 
 def test_vertical_ringing_is_the_loaded_vertical_mode(params, default):
@@ -83,3 +83,21 @@ def test_peak_forces_converge_in_m(params):
 def test_bad_options_name_the_parameter(changes, pattern):
     with pytest.raises((TypeError, ValueError), match=pattern):
         cleat.CleatOptions(**changes)
+
+
+def test_a_large_drum_cleat_approaches_the_flat_road(params, default):
+    # A cleat on a 40 m drum (its surface in the drum's turning frame, the axle held)
+    # against the same cleat on the flat road: measured Fz peak +0.3 %, Fx peak +3.3 %,
+    # Fx min -0.5 %. With the bristle roots stored as a scalar road coordinate (before
+    # 0.3) the faces' friction depended on where the cleat lay and the drum's Fx peak was
+    # 58 % below the flat road's.
+    from tyremjc.build.scene import Drum
+    from tyremjc.build.scene import Scene
+
+    drum = Scene(ground=(Drum(diameter=40.0, inertia=1e5),))
+    rig = rolling.RollOptions(speed=40 / 3.6).with_tyre(scene=drum)
+    big = cleat.cleat_test(params, cleat.CleatOptions(rig=rig)).summary()
+    flat = default.summary()
+    assert big["fz_peak_n"] == pytest.approx(flat["fz_peak_n"], rel=0.01)
+    assert big["fx_peak_n"] == pytest.approx(flat["fx_peak_n"], rel=0.1)
+    assert big["fx_min_n"] == pytest.approx(flat["fx_min_n"], rel=0.05)

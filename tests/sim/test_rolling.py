@@ -111,6 +111,19 @@ def test_drum_road(params):
     assert s["rolling_resistance_n"] > 0
 
 
+def test_a_large_drum_rolls_like_the_flat_road(params):
+    # The limit of a flat road (40 m drum, 40 km/h): measured rolling resistance 26.92 vs
+    # 27.18 N (-1.0 %), dissipation 314.9 vs 311.8 W (+1.0 %). Advecting the bristle roots
+    # set at the current step with the drum (the error fixed in 0.3) added 16 % of tread
+    # dissipation on a drum.
+    options = rolling.RollOptions(speed=40 / 3.6, duration=0.5)
+    flat = rolling.roll(params, options).summary()
+    drum = Scene(ground=(Drum(diameter=40.0, inertia=1e5),))
+    big = rolling.roll(params, options.with_tyre(scene=drum)).summary()
+    for key in ("rolling_resistance_n", "dissipation_w", "fz_n", "contact_length_m"):
+        assert big[key] == pytest.approx(flat[key], rel=0.03), key
+
+
 @pytest.mark.parametrize(
     ("changes", "pattern"),
     [

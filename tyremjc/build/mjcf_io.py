@@ -268,6 +268,8 @@ def scene_from_dict(value: bool | dict[str, Any] | None) -> Scene | None:
             raise ValueError(
                 f"unknown scene element type {kind!r}; valid: {sorted(_GROUND_TYPES)}."
             )
+        if kind == "Drum":
+            item["cleats"] = tuple(Cleat(**c) for c in item.get("cleats", ()))
         ground.append(_GROUND_TYPES[kind](**item))
     return Scene(ground=tuple(ground), offscreen=tuple(value.get("offscreen", Scene().offscreen)))
 

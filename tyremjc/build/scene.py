@@ -113,18 +113,34 @@ class Drum:
         x: Position of the drum's top along x [m].
         mass: Drum mass [kg] (only its inertia about the hinge matters).
         inertia: Moment of inertia about its axle [kg m^2].
+        cleats: Cleats fixed on the drum's surface (a cleat drum, SAE J2730). A cleat's
+            ``x`` is its arc position along the surface from the top at rest, positive
+            towards +x (the surface brings it to the top after turning by x / R); its
+            ``height`` and ``length`` are measured along the surface's normal and arc.
     """
 
     diameter: float = 2.0
     x: float = 0.0
     mass: float = 500.0
     inertia: float = 250.0
+    cleats: tuple[Cleat, ...] = ()
 
     def __post_init__(self) -> None:
         """Validates the drum."""
         for name in ("diameter", "mass", "inertia"):
             _finite(name, getattr(self, name), positive=True)
         _finite("x", self.x)
+        object.__setattr__(self, "cleats", tuple(self.cleats))
+        for c in self.cleats:
+            if not isinstance(c, Cleat):
+                raise TypeError(f"cleats must hold Cleat elements, got {c!r}.")
+            if c.shape != "box":
+                raise ValueError(f"a drum's cleats are boxes, got shape {c.shape!r}.")
+            if c.length > 0.5 * self.radius or c.height > 0.1 * self.radius:
+                raise ValueError(
+                    f"a drum cleat must be at most R/2 long and R/10 high (R = "
+                    f"{self.radius:g} m), got {c.length:g} x {c.height:g} m."
+                )
 
     @property
     def radius(self) -> float:
@@ -146,6 +162,19 @@ class Drum:
             contype=0,
             conaffinity=CONTACT_AFFINITY if contact else 0,
         )
+        for c in self.cleats:  # a box on the surface, turned to its arc position
+            phi = c.x / self.radius  # from the top, towards +x (about -y)
+            rho = self.radius + 0.5 * c.height
+            body.add_geom(
+                name=c.name,
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                pos=[rho * math.sin(phi), 0.0, rho * math.cos(phi)],
+                size=[0.5 * c.length, _HALF_WIDTH, 0.5 * c.height],
+                quat=[math.cos(0.5 * phi), 0.0, math.sin(0.5 * phi), 0.0],
+                rgba=_RGBA_OBSTACLE,
+                contype=0,
+                conaffinity=CONTACT_AFFINITY if contact else 0,
+            )
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)

@@ -193,12 +193,14 @@ def run(args: argparse.Namespace) -> int:
             raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
     if args.shape not in ("box", "cylinder"):
         raise ValueError(f"--shape must be one of ['box', 'cylinder'], got {args.shape!r}.")
-    if args.road != "flat":
-        raise ValueError(
-            "--road must be 'flat' for a cleat: a cleat on a drum is not available (a "
-            "prototype gave axle Fx peaks 58 % below the flat road's even on a 40 m drum, "
-            "unexplained; see docs/rolling.md)."
-        )
+    if args.road == "drum":
+        if args.shape != "box":
+            raise ValueError(f"--shape must be 'box' on a drum, got {args.shape!r}.")
+        if args.video is not None or args.still is not None:
+            raise ValueError(
+                "--video and --still frame the cleat on a flat road; with --road drum the "
+                "cleat turns with the drum: use --road flat for the video."
+            )
     params = params_from_args(args)
     _, params = pretension_from_args(args, params)
     fields = {}

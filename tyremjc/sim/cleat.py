@@ -1,6 +1,7 @@
 """Cleat tests (SAE J2730 style): the rolling tyre over a cleat, axle forces and ringing.
 
-The rolling rig (:mod:`tyremjc.sim.rolling`) with a cleat across the flat road. The axle is
+The rolling rig (:mod:`tyremjc.sim.rolling`) with a cleat across the flat road, or fixed on
+the drum's surface when the rig's road is a drum (a cleat drum, as J2730 rigs are). The axle is
 held at the height that carries the load at rest (``axle='fixed'``, the J2730 way: a free
 roll without the cleat measures it first) or carries the load on a free slide
 (``axle='free'``). The tyre rolls ``lead`` seconds to a steady state, crosses the cleat,
@@ -35,8 +36,9 @@ class CleatOptions:
     """What a cleat test simulates (SI units).
 
     Attributes:
-        rig: The rolling rig: speed, load, tyre, timestep (its road is replaced here: a
-            floor with the cleat). With ``axle='fixed'`` and ``rig.axle_height`` given the
+        rig: The rolling rig: speed, load, tyre, timestep. Its road is replaced here: a
+            floor with the cleat, or, if the rig's scene has a drum, that drum with the
+            cleat on its surface. With ``axle='fixed'`` and ``rig.axle_height`` given the
             axle is held there (no free roll first; the contact patch is taken as 80 mm
             for placing the cleat).
         cleat: The cleat's height, length and shape (its position is set from ``lead``).
@@ -183,7 +185,11 @@ def cleat_test(
     t_free = (x_cleat + 0.5 * options.cleat.length + half) / rig.speed
     duration = t_free + options.after
     window = min(rig.window, 0.5 * options.after)
-    road = Scene(ground=(Floor(), cleat))
+    drum = rig.tyre.scene.drum if rig.tyre.scene is not None else None
+    if drum is None:
+        road = Scene(ground=(Floor(), cleat))
+    else:  # on the drum's surface, brought to the top by the drum's turn
+        road = Scene(ground=(dataclasses.replace(drum, cleats=(cleat,)),))
     run = roll(
         params,
         rig.replace(

@@ -39,6 +39,9 @@ class Ground:
         self._cleats = [e for e in ground if isinstance(e, Cleat)]
         self._profiles = [e for e in ground if isinstance(e, RoadProfile)]
         self.drum: Drum | None = next((e for e in ground if isinstance(e, Drum)), None)
+        #: The drum's angle about its hinge (-y) [rad]: its cleats' position (set by the
+        #: tread from the state before each call of :meth:`distance`).
+        self.drum_angle = 0.0
         if not (self._floor or self._cleats or self._profiles or self.drum):
             raise ValueError("the scene has no road: add a Floor, Cleat, RoadProfile or Drum.")
         self.flat = self._floor and not (self._cleats or self._profiles or self.drum)
@@ -52,7 +55,7 @@ class Ground:
             slope = float(np.max(np.abs(np.diff(z)))) / p.spacing
             self._tops.append((float(z.max()), math.sqrt(1.0 + slope * slope)))
         if self.drum is not None:
-            self._tops.append((0.0, 1.0))
+            self._tops.append((max((c.height for c in self.drum.cleats), default=0.0), 1.0))
 
     def reach_height(self, reach: float) -> float:
         """Height below which a point may come within ``reach`` [m] of the road [m].
@@ -104,7 +107,20 @@ class Ground:
             drum = self.drum
             dx, dz = x - drum.x, z + drum.radius
             rho = np.maximum(np.hypot(dx, dz), 1e-300)
-            take(rho - drum.radius, dx / rho, dz / rho)
+            ux, uz = dx / rho, dz / rho  # the radial unit vector
+            take(rho - drum.radius, ux, uz)
+            for c in drum.cleats:
+                # In the surface's own frame: arc coordinate a from the cleat's centre
+                # (towards +x at the top) and height w above the surface; the box there
+                # (a locally flat road: the drum's curvature over the cleat, L^2 / 8R, is
+                # neglected), its normal turned back by the point's angle.
+                phi = np.arctan2(dx, dz)  # from the top, towards +x
+                centre = c.x / drum.radius - self.drum_angle
+                a = drum.radius * (np.remainder(phi - centre + np.pi, 2 * np.pi) - np.pi)
+                w = rho - drum.radius
+                d, ga, gw = _box_distance(a, w, 0.5 * c.length, c.height)
+                # The arc direction (increasing phi) is (uz, -ux) in x-z.
+                take(d, ga * uz + gw * ux, -ga * ux + gw * uz)
         return best, nx, nz
 
 

@@ -19,7 +19,9 @@ simulations by a continuous tread layer on the belt's own smooth shape:
   :math:`\delta = r - d` (r the tread depth, ``TreadParams.radius``), and carries the normal
   force :math:`f_n = (k_r\delta + c_r\dot\delta)\,l/s \ge 0` (``brush_radial_stiffness``,
   ``brush_radial_damping`` per belt length).
-* **Brush.** A bristle is anchored on the road where a sample enters the contact; its
+* **Brush.** A bristle is anchored on the road where a sample enters the contact (a point on
+  the road: where the road's tangent turns, at a cleat's faces, its deflection along the new
+  tangent is that of the root's position, not of a coordinate that jumps); its
   deflection e (along the road tangent) gives :math:`f_t = -(k_t e + c_t \dot e)\,l/s`,
   limited to :math:`\mu f_n` (Coulomb: the anchor slides). This is the brush model of tyre
   theory: the slip stiffness of a rigid-carcass brush is :math:`k_t L^2/2` for a contact
@@ -89,8 +91,8 @@ class TreadState:
     """The brush's state and its last forces (for recording).
 
     Attributes:
-        anchor: Road position of each sample's bristle root along the road tangent, shape
-            (m s,) [m] (meaningful while in contact).
+        anchor: Position of each sample's bristle root: on the flat road its x, else its
+            world x (with ``anchor_z``), shape (m s,) [m] (meaningful while in contact).
         in_contact: Whether each sample touched the road at the last step, shape (m s,).
         normal_force: Normal force of each sample at the last step, shape (m s,) [N].
         tangential_force: Tangential force of each sample (along the road tangent, +x on a
@@ -98,6 +100,9 @@ class TreadState:
         sliding: Whether each sample slid (Coulomb limit) at the last step, shape (m s,).
         dissipation: Power dissipated by the tread at the last step (damping and sliding)
             [W].
+        anchor_z: World z of each bristle root on a road that is not flat, shape (m s,) [m]:
+            the root is a point on the road, so that its deflection along the road's
+            tangent stays continuous where the tangent turns (a cleat's faces).
     """
 
     anchor: np.ndarray
@@ -106,6 +111,7 @@ class TreadState:
     tangential_force: np.ndarray
     sliding: np.ndarray
     dissipation: float = 0.0
+    anchor_z: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
 
 # Rows of the complex node buffer (BrushTread._buf), points x + i z: position, velocity, radial
@@ -169,6 +175,7 @@ class BrushTread:
         self._drum = None
         if self.ground.drum is not None:
             self._drum = int(joint(names.DRUM_JOINT).dofadr[0])
+            self._drum_q = int(joint(names.DRUM_JOINT).qposadr[0])
         self.nv = model.nv
         self.theta = 2.0 * np.pi * np.arange(m) / m
         self._cis = np.exp(1j * self.theta)
@@ -208,8 +215,9 @@ class BrushTread:
         self.last_fx = self.last_fz = 0.0
         self._last: tuple | None = None
         # The state's arrays are rows of two buffers, written with one scatter each:
-        # (tangential force, normal force, scratch, anchor) and (in contact, sliding).
-        self._state_f = np.zeros((4, m * s))
+        # (tangential force, normal force, scratch, anchor x, anchor z) and (in contact,
+        # sliding).
+        self._state_f = np.zeros((5, m * s))
         self._state_b = np.zeros((2, m * s), dtype=bool)
         self.state = TreadState(
             anchor=np.zeros(m * s),
@@ -217,6 +225,7 @@ class BrushTread:
             normal_force=np.zeros(m * s),
             tangential_force=np.zeros(m * s),
             sliding=np.zeros(m * s, dtype=bool),
+            anchor_z=np.zeros(m * s),
         )
         self._bound: TreadState | None = None
         self._bind()
@@ -226,8 +235,9 @@ class BrushTread:
         st = self.state
         f, b = self._state_f, self._state_b
         f[0], f[1], f[3] = st.tangential_force, st.normal_force, st.anchor
+        f[4] = st.anchor_z if st.anchor_z.size else 0.0
         b[0], b[1] = st.in_contact, st.sliding
-        st.tangential_force, st.normal_force, st.anchor = f[0], f[1], f[3]
+        st.tangential_force, st.normal_force, st.anchor, st.anchor_z = f[0], f[1], f[3], f[4]
         st.in_contact, st.sliding = b[0], b[1]
         self._bound = st
         return st
@@ -410,6 +420,8 @@ class BrushTread:
             vt = chord_turn * d
             vt += vx
         else:
+            if self._drum is not None:  # where the drum's cleats have turned to
+                ground.drum_angle = float(data.qpos[self._drum_q])
             d, gx, gz = ground.distance(px, pz)
             t = gz - 1j * gx
             s_road = px * gz - pz * gx  # the contact point's road coordinate
@@ -428,9 +440,9 @@ class BrushTread:
         touch, slide = flags
         np.greater(depth, 0.0, out=touch)
         k_depth = tread.brush_radial_stiffness * depth
-        # The sample forces and roots (ft, fn, d ft, anchor) (the rows of the state buffer).
-        y = np.empty((4, s, n_el))
-        ft, fn, d_ft, anchor = y
+        # The sample forces and roots (ft, fn, d ft, anchor x, z) (the state buffer's rows).
+        y = np.empty((5, s, n_el))
+        ft, fn, d_ft, anchor, anchor_z = y
         np.multiply(vn, tread.brush_radial_damping, out=fn)
         np.subtract(k_depth, fn, out=fn)
         fn *= share
@@ -440,17 +452,29 @@ class BrushTread:
         st = self.state if self.state is self._bound else self._bind()
         state_f, state_b = self._state_f, self._state_b
         if isinstance(samples, slice):  # the (s, e) views of the state's block
-            block_f = state_f[:, samples].reshape(4, n_el, s).transpose(0, 2, 1)
+            block_f = state_f[:, samples].reshape(5, n_el, s).transpose(0, 2, 1)
             block_b = state_b[:, samples].reshape(2, n_el, s).transpose(0, 2, 1)
             np.copyto(anchor, block_f[3])
+            np.copyto(anchor_z, block_f[4])
             was = block_b[0]
         else:
             np.take(st.anchor, samples, out=anchor)
+            np.take(st.anchor_z, samples, out=anchor_z)
             was = st.in_contact[samples]
-        np.copyto(anchor, s_road, where=touch & ~was)
-        if self._drum is not None:  # the root moves with the drum's surface
-            anchor += road_vt * dt
-        e = s_road - anchor
+        fresh = touch & ~was
+        if ground.flat:
+            np.copyto(anchor, s_road, where=fresh)
+            e = s_road - anchor
+        else:  # the root is a road point: where the sample's contact point is when it lands
+            cx, cz = px - d * gx, pz - d * gz
+            np.copyto(anchor, cx, where=fresh)
+            np.copyto(anchor_z, cz, where=fresh)
+            if self._drum is not None:  # a root moves with the drum's surface
+                omega_dt = data.qvel[self._drum] * dt * was
+                ax = anchor.copy()
+                anchor -= omega_dt * (anchor_z + ground.drum.radius)
+                anchor_z += omega_dt * (ax - ground.drum.x)
+            e = (px - anchor) * gz - (pz - anchor_z) * gx  # along the road tangent
         e *= touch
         k_t = tread.brush_tangential_stiffness * share
         c_t = tread.brush_tangential_damping * share
@@ -465,7 +489,12 @@ class BrushTread:
         if slide.any():  # Coulomb: the force at the limit, against the deflection
             np.copysign(limit, -(e + 1e-30 * vt), out=ft, where=slide)
             # A sliding bristle's root follows, so that its spring force stays at the limit.
-            np.subtract(s_road, np.sign(e) * limit / k_t, out=anchor, where=slide)
+            if ground.flat:
+                np.subtract(s_road, np.sign(e) * limit / k_t, out=anchor, where=slide)
+            else:
+                lag = np.sign(e) * limit / k_t
+                np.subtract(cx, lag * gz, out=anchor, where=slide)
+                np.add(cz, lag * gx, out=anchor_z, where=slide)
             np.abs(ft * vt, out=damp, where=slide)
         ft *= touch
         state_f.fill(0.0)
