@@ -89,6 +89,8 @@ def options_from_args(args: argparse.Namespace, **fields: object) -> RollOptions
             raise ValueError(f"{flag} must be in (0, inf), got {value!r}.")
     if args.road not in ("flat", "drum"):
         raise ValueError(f"--road must be one of ['flat', 'drum'], got {args.road!r}.")
+    if args.road == "drum" and not (math.isfinite(args.drum_diameter) and args.drum_diameter > 0):
+        raise ValueError(f"--drum-diameter must be in (0, inf), got {args.drum_diameter!r}.")
     ground = (Floor(),) if args.road == "flat" else (Drum(diameter=args.drum_diameter),)
     tyre = tyre_from_args(args, scene=Scene(ground=ground))
     return RollOptions(
