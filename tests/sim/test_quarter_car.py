@@ -47,7 +47,7 @@ def test_vertical_stiffness_is_the_drops(bump):
 def test_free_response_modes_match_the_two_dof_car(bump):
     # Matrix pencil fit of the body's free response after the bump (sampled at 0.5 kHz),
     # fit starts 0.03-0.07 s after the bump, to 1.0 or 1.2 s (docs/quarter_car.md), against
-    # the 2-DOF car with the measured (static) stiffness: body -1.1 % to +0.1 %, allowed
+    # the 2-DOF car with the measured (static) stiffness: body -1.3 % to +0.1 %, allowed
     # 2.5 %; wheel hop +2.0 % to +2.4 % (17.08-17.14 Hz against 16.74 Hz: the tyre is
     # stiffer at 17 Hz than statically), allowed 4 %.
     o = bump.options
@@ -61,7 +61,7 @@ def test_free_response_modes_match_the_two_dof_car(bump):
 
 def test_short_bump_is_enveloped(bump):
     # A bump shorter than the 81 mm patch: the flexible tyre's force peak is spread out
-    # (measured +1961 N against +4278 N over the weight for the point contact).
+    # (measured +2008 N against +4278 N over the weight for the point contact).
     s = bump.summary()
     flexible = s["tyre_force_peak_n"] - s["weight_n"]
     point = s["point_tyre_force_peak_n"] - s["weight_n"]
