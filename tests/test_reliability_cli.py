@@ -145,7 +145,7 @@ def test_interrupted_video_leaves_no_file_and_exits_130(tmp_path, capsys, monkey
 
     monkeypatch.setattr(video, "_mediapy", Interrupting)
     path = tmp_path / "drop.mp4"
-    argv = ["drop", "-m", "16", "--duration", "0.02", "--video", str(path), "--video-speed", "1"]
+    argv = ["drop", "-m", "16", "--duration", "0.1", "--video", str(path), "--video-speed", "1"]
     assert cli.main(argv) == 130
     assert capsys.readouterr().err.strip().splitlines()[-1] == "interrupted"
     assert list(tmp_path.iterdir()) == []

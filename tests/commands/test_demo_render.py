@@ -71,8 +71,9 @@ def test_render_without_gl_exits_4_with_the_reason(monkeypatch, tmp_path, capsys
     monkeypatch.setattr(render, "check_gl", unavailable)
     assert cli.main(["render", "inflate", "-m", "16", "-o", str(tmp_path / "x.mp4")]) == 4
     out, err = capsys.readouterr()
-    assert out == "tyremjc render: no OpenGL here (test)\n"
-    assert err == ""
+    # Like every other command's errors: one line on stderr, nothing on stdout.
+    assert out == ""
+    assert err == "tyremjc render: error: no OpenGL here (test)\n"
     assert not (tmp_path / "x.mp4").exists()
 
 

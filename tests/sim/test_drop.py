@@ -648,3 +648,8 @@ def test_sms_default_drop_keeps_the_energy_balance(exact64, sms64):
     assert 2.05e-3 <= exact < 2.15e-3
     # sms against exact: measured -2.5 %; tolerance 7.5 %, 3x.
     assert sms == pytest.approx(exact, rel=0.075)
+
+
+def test_qpos_interval_longer_than_the_run_is_refused():
+    with pytest.raises(ValueError, match=r"qpos_interval \(2 s\) must not exceed duration"):
+        DropOptions(duration=1.0, qpos_interval=2.0)

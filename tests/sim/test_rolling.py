@@ -133,6 +133,7 @@ def test_a_large_drum_rolls_like_the_flat_road(params):
         ({"axle": "floating"}, r"axle must be one of \['free', 'fixed'\]"),
         ({"duration": 0.2}, r"duration \(0.2 s\) must exceed 2 ramp \+ window"),
         ({"record_interval": 0.1}, r"record_interval .* at most a tenth of the window"),
+        ({"qpos_interval": 1.0}, r"qpos_interval \(1 s\) must not exceed duration \(0.6 s\)"),
     ],
 )
 def test_bad_options_name_the_parameter(changes, pattern):

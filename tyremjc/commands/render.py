@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 
 from tyremjc.build.config import RimParams
 from tyremjc.commands import add_belt_arguments
@@ -124,7 +125,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         render.check_gl()
     except render.GLUnavailableError as e:
-        print(f"tyremjc render: {e}")
+        print(f"tyremjc render: error: {e}", file=sys.stderr)
         return 4
     params = params_from_args(args)
     progress = progress_from_args(args)

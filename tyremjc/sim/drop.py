@@ -128,6 +128,11 @@ class DropOptions:
             )
         # A sample interval longer than the run records the release state only: a 0 N peak
         # force and no impact, silently.
+        if self.qpos_interval is not None and self.qpos_interval > self.duration:
+            raise ValueError(
+                f"qpos_interval ({self.qpos_interval:g} s) must not exceed duration "
+                f"({self.duration:g} s): the video would hold the first frame only."
+            )
         if self.record_interval > self.duration:
             raise ValueError(
                 f"record_interval ({self.record_interval:g} s) must not exceed duration "

@@ -138,6 +138,11 @@ class RollOptions:
                 f"duration ({self.duration:g} s) must exceed 2 ramp + window "
                 f"({2 * self.ramp + self.window:g} s)."
             )
+        if self.qpos_interval is not None and self.qpos_interval > self.duration:
+            raise ValueError(
+                f"qpos_interval ({self.qpos_interval:g} s) must not exceed duration "
+                f"({self.duration:g} s): the video would hold the first frame only."
+            )
         if self.record_interval > self.window / 10:
             raise ValueError(
                 f"record_interval ({self.record_interval:g} s) must be at most a tenth of the "
