@@ -425,57 +425,64 @@ def roll(
     sms_k = model.tendon_stiffness[sms_tendons] * tyre.damping
     counter = {"step": 0, "rec": 0}
 
+    # The data's arrays and the actuator indices, looked up once (each data.<array> access
+    # builds a new NumPy view: 30-40 us a step at m = 64, docs/performance.md).
+    ctrl, qfrc_applied, actuator_force = data.ctrl, data.qfrc_applied, data.actuator_force
+    qpos, qvel, qfrc_damper = data.qpos, data.qvel, data.qfrc_damper
+    ten_velocity = data.ten_velocity
+    road_act, height_act = actuator["road_servo"], actuator.get("height_servo")
+    spin_act = actuator.get("spin_servo", actuator.get("spin_motor"))
+    free_axle = options.axle == "free"
+    # The held height's target (slid from the reference), the servo's static droop
+    # (load - weight) / kp fed forward.
+    held = 0.0 if free_axle else fixed_height - unloaded - (options.load - weight) / _HEIGHT_GAIN
+    ramps_end = 2.0 * options.ramp  # both ramps done: every factor is 1
+
     def force(model: mujoco.MjModel, data: mujoco.MjData) -> None:
         k = counter["step"]
         t = data.time
-        ramp = 1.0 if options.ramp == 0 else min(1.0, t / options.ramp)
-        load = options.load * 0.5 * (1.0 - math.cos(math.pi * ramp))
-        second = 1.0 if options.ramp == 0 else min(1.0, max(0.0, t / options.ramp - 1.0))
-        blend = 0.5 * (1.0 - math.cos(math.pi * second))
+        if t >= ramps_end:
+            ramp = blend = 1.0
+            load = options.load
+        else:
+            ramp = min(1.0, t / options.ramp)
+            load = options.load * 0.5 * (1.0 - math.cos(math.pi * ramp))
+            second = min(1.0, max(0.0, t / options.ramp - 1.0))
+            blend = 0.5 * (1.0 - math.cos(math.pi * second))
         if options.spin == "slip":
-            data.ctrl[actuator["spin_servo"]] = -omega0 + blend * (spin_target + omega0)
+            ctrl[spin_act] = -omega0 + blend * (spin_target + omega0)
         elif options.spin == "torque":
-            data.ctrl[actuator["spin_motor"]] = -options.drive_torque * blend
+            ctrl[spin_act] = -options.drive_torque * blend
         q = tread.forces(model, data, dt)
-        if options.axle == "free":
+        if free_axle:
             q[vert] += -(load - weight)  # with gravity on the masses: the road carries load
-        else:  # the held height is ramped in like the load (slide from the reference), the
-            # servo's static droop (load - weight) / kp fed forward
-            data.ctrl[actuator["height_servo"]] = (
-                0.5
-                * (1.0 - math.cos(math.pi * ramp))
-                * (fixed_height - unloaded - (options.load - weight) / _HEIGHT_GAIN)
-            )
+        else:  # the held height is ramped in like the load
+            ctrl[height_act] = 0.5 * (1.0 - math.cos(math.pi * ramp)) * held
         recording = k % every == 0 and counter["rec"] < n_rec
         if hook is not None:
             hook.apply(model, data, q, recording)
-        data.qfrc_applied[:] = q
+        qfrc_applied[:] = q
         if recording:
             r = counter["rec"]
             st = tread.state
             rec["t"][r] = t
             rec["fx"][r] = tread.last_fx
             rec["fz"][r] = tread.last_fz
-            rec["afx"][r] = data.actuator_force[actuator["road_servo"]]
+            rec["afx"][r] = actuator_force[road_act]
             # The vertical force the tyre transmits to the axle (static: the road's Fz).
-            rec["afz"][r] = (
-                weight - data.actuator_force[actuator["height_servo"]]
-                if options.axle == "fixed"
-                else load
-            )
-            rec["z"][r] = unloaded + data.qpos[vert_q]
-            rec["w"][r] = -data.qvel[spin]
+            rec["afz"][r] = load if free_axle else weight - actuator_force[height_act]
+            rec["z"][r] = unloaded + qpos[vert_q]
+            rec["w"][r] = -qvel[spin]
             touching = st.in_contact
             if np.any(touching):
                 xs = tread.last_x[touching]
                 rec["c"][r] = float(xs.max() - xs.min())
-            passive = float(np.dot(data.qfrc_damper, data.qvel))
-            rows = float(np.dot(sms_k, data.ten_velocity[sms_tendons] ** 2))
-            rec["d"][r] = -passive + rows + st.dissipation
+            v = ten_velocity[sms_tendons]
+            rec["d"][r] = -float(qfrc_damper @ qvel) + float(sms_k @ (v * v)) + st.dissipation
             rec["dt"][r] = st.dissipation
             counter["rec"] = r + 1
         if q_every is not None and k % q_every == 0:
-            frames.append(data.qpos.copy())
+            frames.append(qpos.copy())
             frame_t.append(float(t))
         counter["step"] = k + 1
 
