@@ -1,10 +1,17 @@
-"""Arguments shared by the rolling-rig commands (``roll``, ``slip-curve``)."""
+"""Arguments and outputs shared by the rolling-rig commands (roll, slip-curve, cleat, ...)."""
 
 from __future__ import annotations
 
 import argparse
+import csv
 import math
+import pathlib
+from collections.abc import Callable
+from collections.abc import Mapping
 
+import numpy as np
+
+from tyremjc._atomic import atomic_path
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.scene import Drum
 from tyremjc.build.scene import Floor
@@ -27,6 +34,8 @@ __all__ = [
     "check_outputs",
     "options_from_args",
     "tyre_from_args",
+    "write_atomic",
+    "write_columns",
     "write_roll_video",
 ]
 
@@ -130,3 +139,23 @@ def write_roll_video(
         caption=caption,
     )
     render.write_video(path, frames, VIDEO_FPS)
+
+
+def write_atomic(path: pathlib.Path, write: Callable[[str], None]) -> str:
+    """Writes a file through ``write(temporary path)``, moved into place when complete.
+
+    Returns:
+        The path written, as a string (for the command's list of outputs).
+    """
+    with atomic_path(path) as tmp:
+        write(str(tmp))
+    return str(path)
+
+
+def write_columns(path: str, columns: Mapping[str, np.ndarray]) -> None:
+    """A CSV table: the column names (with units), then one row per sample, full precision."""
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(columns)
+        for row in zip(*columns.values(), strict=True):
+            w.writerow([repr(float(v)) for v in row])

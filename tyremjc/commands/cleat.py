@@ -8,7 +8,6 @@ frame at the largest Fz as PNG.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import pathlib
@@ -17,7 +16,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from tyremjc._atomic import atomic_path
 from tyremjc.build.scene import Cleat
 from tyremjc.commands import check_output_file
 from tyremjc.commands import params_from_args
@@ -26,6 +24,8 @@ from tyremjc.commands import print_json
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import options_from_args
+from tyremjc.commands._rig import write_atomic
+from tyremjc.commands._rig import write_columns
 from tyremjc.sim import cleat as cleat_sim
 
 if TYPE_CHECKING:
@@ -80,11 +80,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
-def _atomic_write(path: pathlib.Path, write) -> None:
-    with atomic_path(path) as tmp:
-        write(str(tmp))
-
-
 def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -> list[str]:
     """Series (CSV with units, npz), spectra (CSV), summary (JSON) and a plot, atomically."""
     out.mkdir(parents=True, exist_ok=True)
@@ -92,16 +87,10 @@ def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -
     f, sz = result.spectrum("fz")
     _, sx = result.spectrum("fx")
 
-    def table(path: str, columns: dict[str, np.ndarray]) -> None:
-        with open(path, "w", newline="", encoding="utf-8") as fh:
-            w = csv.writer(fh)
-            w.writerow(columns)
-            for row in zip(*columns.values(), strict=True):
-                w.writerow([repr(float(v)) for v in row])
-
     paths = [out / f"{stem}.csv", out / f"{stem}_spectra.csv", out / f"{stem}.npz"]
-    _atomic_write(paths[0], lambda p: table(p, cols))
-    _atomic_write(paths[1], lambda p: table(p, {"freq_hz": f, "fz_amp_n": sz, "fx_amp_n": sx}))
+    write_atomic(paths[0], lambda p: write_columns(p, cols))
+    spectra = {"freq_hz": f, "fz_amp_n": sz, "fx_amp_n": sx}
+    write_atomic(paths[1], lambda p: write_columns(p, spectra))
 
     def npz(p: str) -> None:
         with open(p, "wb") as fh:
@@ -114,9 +103,9 @@ def write_outputs(result: cleat_sim.CleatResult, out: pathlib.Path, stem: str) -
                 summary=json.dumps(result.summary()),
             )
 
-    _atomic_write(paths[2], npz)
+    write_atomic(paths[2], npz)
     summary_path = out / f"{stem}_summary.json"
-    _atomic_write(
+    write_atomic(
         summary_path,
         lambda p: pathlib.Path(p).write_text(json.dumps(result.summary(), indent=2) + "\n"),
     )

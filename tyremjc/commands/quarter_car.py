@@ -23,14 +23,12 @@ JSON keys (``--json``; SI units, named by their suffix):
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import pathlib
 
 import numpy as np
 
-from tyremjc._atomic import atomic_path
 from tyremjc.commands import add_pretension_argument
 from tyremjc.commands import add_progress_argument
 from tyremjc.commands import dumps_json
@@ -42,6 +40,8 @@ from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_tyre_arguments
 from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import tyre_from_args
+from tyremjc.commands._rig import write_atomic
+from tyremjc.commands._rig import write_columns
 from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import quarter_car as qc
 from tyremjc.sim.rolling import ROLL_TYRE
@@ -133,23 +133,13 @@ def options_from_args(args: argparse.Namespace) -> qc.QuarterCarOptions:
     )
 
 
-def _table(path: str, columns: dict[str, np.ndarray]) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(columns)
-        for row in zip(*columns.values(), strict=True):
-            w.writerow([repr(float(v)) for v in row])
-
-
 def write_outputs(result: qc.QuarterCarResult, out: pathlib.Path, stem: str) -> list[str]:
     """Series, spectra (and the transfer, random roads) as CSV and npz, summary, plot."""
     out.mkdir(parents=True, exist_ok=True)
     written: list[str] = []
 
     def atomic(name: str, write) -> None:
-        with atomic_path(out / name) as tmp:
-            write(str(tmp))
-        written.append(str(out / name))
+        written.append(write_atomic(out / name, write))
 
     series = result.series()
     spec = result.spectra()
@@ -162,8 +152,8 @@ def write_outputs(result: qc.QuarterCarResult, out: pathlib.Path, stem: str) -> 
         "road_psd_m2_hz": spec["road"],
     }
     arrays = {**series, **{f"spectra_{k}": v for k, v in spectra.items()}}
-    atomic(f"{stem}.csv", lambda p: _table(p, series))
-    atomic(f"{stem}_spectra.csv", lambda p: _table(p, spectra))
+    atomic(f"{stem}.csv", lambda p: write_columns(p, series))
+    atomic(f"{stem}_spectra.csv", lambda p: write_columns(p, spectra))
     if result.options.road != "bump":
         tr = result.transfer()
         transfer = {
@@ -176,7 +166,7 @@ def write_outputs(result: qc.QuarterCarResult, out: pathlib.Path, stem: str) -> 
             "coherence": tr["coherence"],
         }
         arrays |= {f"transfer_{k}": v for k, v in transfer.items()}
-        atomic(f"{stem}_transfer.csv", lambda p: _table(p, transfer))
+        atomic(f"{stem}_transfer.csv", lambda p: write_columns(p, transfer))
     summary = result.summary()
 
     def npz(p: str) -> None:

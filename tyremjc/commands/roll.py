@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import pathlib
 import sys
 
 import numpy as np
 
-from tyremjc._atomic import atomic_path
 from tyremjc.commands import params_from_args
 from tyremjc.commands import pretension_from_args
 from tyremjc.commands import print_json
@@ -18,6 +16,8 @@ from tyremjc.commands._rig import VIDEO_FPS
 from tyremjc.commands._rig import add_rig_arguments
 from tyremjc.commands._rig import check_outputs
 from tyremjc.commands._rig import options_from_args
+from tyremjc.commands._rig import write_atomic
+from tyremjc.commands._rig import write_columns
 from tyremjc.commands._rig import write_roll_video
 from tyremjc.sim import rolling
 
@@ -68,16 +68,10 @@ def write_outputs(result: rolling.RollResult, out: pathlib.Path, stem: str) -> l
     written = []
 
     def atomic(name: str, write) -> None:
-        with atomic_path(out / name) as tmp:
-            write(str(tmp))
-        written.append(str(out / name))
+        written.append(write_atomic(out / name, write))
 
     def csv_file(path: str) -> None:
-        with open(path, "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            w.writerow(series)
-            for row in zip(*series.values(), strict=True):
-                w.writerow([repr(float(v)) for v in row])
+        write_columns(path, series)
 
     def npz_file(path: str) -> None:
         with open(path, "wb") as f:
