@@ -237,13 +237,26 @@ def pair_modes(exact: ModalResult, model: ModalResult) -> list[tuple[int, str, i
     return pairs
 
 
-def band_accuracy(params: TyreParams, config: TyreModelConfig) -> BandAccuracy:
+def _transition_modes(params: TyreParams, config: TyreModelConfig) -> tuple[ModalResult, float]:
+    model = build_model(params, config)
+    return modal_analysis(model, params, config, method="transition"), float(model.opt.timestep)
+
+
+def band_accuracy(
+    params: TyreParams,
+    config: TyreModelConfig,
+    *,
+    known: tuple[ModalResult, float] | None = None,
+) -> BandAccuracy:
     """The formulation's modes against the exact model's, on a fixed rim.
 
     Args:
         params: Tyre parameters.
         config: The formulation's configuration (belt, m, damping, pretension, band); the
             rim is fixed and contact and scene left out for the modal analysis.
+        known: The formulation's own transition modes and timestep, if the caller has
+            them already (a fixed-rim model built from ``config``, ``modal_analysis`` with
+            ``method='transition'``); None computes them.
 
     Returns:
         The paired modes and the band's errors.
@@ -251,14 +264,9 @@ def band_accuracy(params: TyreParams, config: TyreModelConfig) -> BandAccuracy:
     config = config.replace(rim=RimMount.FIXED, contact=False, scene=False, height=None)
     f = config.formulation
     exact_config = config.replace(formulation=Formulation(band=f.band), timestep=None)
-    results = []
-    steps = []
-    for c in (exact_config, config):
-        model = build_model(params, c)
-        results.append(modal_analysis(model, params, c, method="transition"))
-        steps.append(float(model.opt.timestep))
-    exact, mine = results
-    h = steps[1]
+    exact, exact_step = _transition_modes(params, exact_config)
+    mine, h = known if known is not None else _transition_modes(params, config)
+    steps = (exact_step, h)
     modes = []
     for n, group, i, j in pair_modes(exact, mine):
         f_e = float(exact.freq_hz[i])

@@ -59,8 +59,11 @@ def run(
     if method == "transition":
         info["solver"] = solver
     if not config.formulation.is_exact:
+        # The transition modes just computed (with damping) are the band's own.
+        same = method == "transition" and solver in ("auto", "eig")
+        known = (result, float(model.opt.timestep)) if same else None
         with mujoco_build_errors():
-            info["band"] = band.band_accuracy(params, config)
+            info["band"] = band.band_accuracy(params, config, known=known)
     return result.table, info
 
 
