@@ -424,7 +424,6 @@ class BrushTread:
                 ground.drum_angle = float(data.qpos[self._drum_q])
             d, gx, gz = ground.distance(px, pz)
             t = gz - 1j * gx
-            s_road = px * gz - pz * gx  # the contact point's road coordinate
             vn = vx * gx + vz * gz
             vt = vx * gz - vz * gx + chord_turn * d
             if self._drum is not None:  # the drum's surface moves
@@ -448,7 +447,7 @@ class BrushTread:
         fn *= share
         np.maximum(fn, 0.0, out=fn)
         fn *= touch
-        # Bristle roots: a sample entering the contact anchors at its road coordinate.
+        # Bristle roots: a sample entering the contact anchors where it touches the road.
         st = self.state if self.state is self._bound else self._bind()
         state_f, state_b = self._state_f, self._state_b
         if isinstance(samples, slice):  # the (s, e) views of the state's block
