@@ -11,7 +11,8 @@ Measures, on the rolling rig's model (``tyremjc.sim.rolling.roll_model``, beam+s
   fz, the axle servo force, as % of the peak fz, and the axle height [um].
 * ``stable``: the timestep factor above which a 0.2 s roll diverges, per integrator.
 * ``tread``: the brush tread's ``forces`` per call on the state of a 0.16 s free roll
-  (3 kN, in contact); ``--compare-tread FILE`` times another implementation of
+  (3 kN, in contact), the default backend (compiled where Numba imports) and the NumPy
+  one interleaved; ``--compare-tread FILE`` times another implementation of
   ``tyremjc/sim/tread.py`` (e.g. ``git show HEAD~1:tyremjc/sim/tread.py > old.py``)
   interleaved with it, from the same brush state.
 * ``loop``: a Python ``mj_step`` loop vs ``mujoco.rollout.rollout`` (the C loop) on the
@@ -325,7 +326,7 @@ def part_tread(
         data.qpos[:], data.qvel[:] = qpos, qvel
         tyre = options.tyre
         args = (model, params, m, tyre.belt.dofs_per_node, tyre.tread, rolling._scene(tyre))
-        treads = {"tread": BrushTread(*args)}
+        treads = {"tread": BrushTread(*args), "numpy": BrushTread(*args, backend="numpy")}
         if other is not None:
             treads["compare"] = other.BrushTread(*args)
         dt = float(model.opt.timestep)
@@ -343,7 +344,12 @@ def part_tread(
         row: dict[str, object] = {
             "m": m,
             "touching": int(treads["tread"].state.in_contact.sum()),
+            "backend": treads["tread"].backend,
             "tread_us": 1e6 * statistics.median(times["tread"]),
+            "numpy_us": 1e6 * statistics.median(times["numpy"]),
+            "numpy_over_default": float(
+                np.median(np.array(times["numpy"]) / np.array(times["tread"]))
+            ),
         }
         if other is not None:
             row["compare_us"] = 1e6 * statistics.median(times["compare"])

@@ -71,9 +71,16 @@ from tyremjc import _naming as names
 from tyremjc.build.config import TreadParams
 from tyremjc.build.scene import Scene
 from tyremjc.params import TyreParams
+from tyremjc.sim import tread_kernel
 from tyremjc.sim.ground import Ground
 
-__all__ = ["BrushTread", "Ground", "TreadState", "brush_slip_stiffness"]
+__all__ = ["BACKENDS", "BrushTread", "Ground", "TreadState", "brush_slip_stiffness"]
+
+#: Implementations of :meth:`BrushTread.forces`: ``auto`` (compiled where Numba imports),
+#: ``numba`` (:mod:`tyremjc.sim.tread_kernel`), ``numpy`` (the reference, no compiler).
+BACKENDS = ("auto", "numba", "numpy")
+#: Marks a last evaluation held in the compiled kernel's buffers.
+_COMPILED = ("compiled",)
 
 
 def brush_slip_stiffness(tread: TreadParams, contact_length: float) -> float:
@@ -133,8 +140,12 @@ class BrushTread:
         dofs_per_node: 2 (truss) or 3 (beams) [-].
         tread: The tread's brush parameters and friction.
         scene: The road (floor, cleats, profiles, drum).
+        backend: ``auto`` (the compiled kernel where Numba imports, else NumPy), ``numba``
+            or ``numpy`` (:data:`BACKENDS`): the same forces to rounding, the compiled one
+            about 15x cheaper a call (docs/performance.md).
 
     Attributes:
+        backend: The implementation in use, ``numba`` or ``numpy``.
         state: The brush state (:class:`TreadState`); its arrays are rows of internal
             buffers (a state assigned from outside is copied into them at the next call).
         last_fx: Road force on the tyre along x at the last step [N]; last_fz: along z [N].
@@ -148,8 +159,21 @@ class BrushTread:
         dofs_per_node: int,
         tread: TreadParams,
         scene: Scene | None,
+        *,
+        backend: str = "auto",
     ):
         """Looks up the joint addresses and precomputes the sample weights and indices."""
+        if backend not in BACKENDS:
+            raise ValueError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}.")
+        if backend == "numba" and not tread_kernel.AVAILABLE:
+            raise ValueError(
+                "backend 'numba' needs the numba package (pip install numba); "
+                "backend 'numpy' needs nothing."
+            )
+        #: The implementation of :meth:`forces`: ``numba`` (compiled) or ``numpy``.
+        self.backend = "numba" if backend == "auto" and tread_kernel.AVAILABLE else backend
+        if self.backend == "auto":
+            self.backend = "numpy"
         self.m, self.a, self.tread = m, dofs_per_node, tread
         self.radius = params.radius
         self.ground = Ground(scene)
@@ -229,6 +253,50 @@ class BrushTread:
         )
         self._bound: TreadState | None = None
         self._bind()
+        self._kernel_args: tuple | None = None
+        if self.backend == "numba":
+            self._kernel_args = self._pack_kernel(xi)
+
+    def _pack_kernel(self, xi: np.ndarray) -> tuple:
+        """The compiled kernel's arguments after (qpos, qvel, dt, drum angle)."""
+        drum = (self._drum_q, self._drum) if self._drum is not None else (-1, -1)
+        args = tread_kernel.pack(
+            ints=(self.m, self._s, self.a, *self._road, *self._vert, *self._spin, *drum,
+                  int(self.ground.flat), self.nv),
+            geometry=(self.radius, self._x0, self._z0, self._reach_z, self._reach_l),
+            tread=self.tread, ground=self.ground, qadr=self._qadr, dadr=self._dadr,
+            cis=self._cis, xi=xi, gen_index=self._gen_index, state_f=self._state_f,
+            state_b=self._state_b,
+        )  # fmt: skip
+        self._kernel_last, self._kernel_evaluated, self._out = args[-3:]
+        self._data, self._views, self._contact_length = None, (), 0.0
+        return args
+
+    def _forces_compiled(self, data: mujoco.MjData, dt: float) -> np.ndarray:
+        """:meth:`forces` by the compiled kernel (:mod:`tyremjc.sim.tread_kernel`)."""
+        st = self.state if self.state is self._bound else self._bind()
+        if data is not self._data:  # each data.<array> access builds a new view: cache them
+            self._data, self._views = data, (data.qpos, data.qvel)
+        qpos, qvel = self._views
+        angle = float(qpos[self._drum_q]) if self._drum is not None else 0.0
+        if self._drum is not None:
+            self.ground.drum_angle = angle
+        st.dissipation, n_el, self._contact_length = tread_kernel.brush_forces(
+            qpos, qvel, dt, angle, *self._kernel_args
+        )
+        q = self._out
+        self.last_fx = float(q[self._road[1]])
+        self.last_fz = float(q[self._vert[1]])
+        self._last = _COMPILED if n_el else None
+        return q[: self.nv].copy()
+
+    def _last_evaluation(self) -> tuple | None:
+        """(samples, x, z, road distance, road tangent, state) of the last call, or None."""
+        if self._last is not _COMPILED:
+            return self._last
+        samples = self._kernel_evaluated.nonzero()[0]
+        px, pz, d, tx, tz = self._kernel_last[:, samples]
+        return samples, px, pz, d, tx + 1j * tz, self.state
 
     def _bind(self) -> TreadState:
         """Makes the arrays of ``self.state`` (set from outside, e.g. restored) buffer rows."""
@@ -321,31 +389,39 @@ class BrushTread:
         NaN for the samples not evaluated (their elements could not touch).
         """
         x = np.full(self.m * self._s, np.nan)
-        if self._last is not None:
-            x[self._last[0]] = self._last[1]
+        last = self._last_evaluation()
+        if last is not None:
+            x[last[0]] = last[1]
         return x
 
     @property
     def contact_length(self) -> float:
         """Extent along the road of the samples touching at the last step [m] (0 if none)."""
-        px = self._last[1][self._state_b[0][self._last[0]]] if self._last else np.zeros(1)
-        return float(px.max() - px.min()) if px.size else 0.0
+        if self._last is _COMPILED:  # the kernel measured it
+            return self._contact_length
+        if self._last is not None:
+            px = self._last[1][self._state_b[0][self._last[0]]]
+        else:
+            return 0.0
+        return float(np.maximum.reduce(px) - np.minimum.reduce(px)) if px.size else 0.0
 
     @property
     def last_points(self) -> np.ndarray:
         """Contact points (x, z) of the samples evaluated at the last step, (k, 2) [m]."""
-        if self._last is None:
+        last = self._last_evaluation()
+        if last is None:
             return np.zeros((0, 2))
-        _, px, pz, d, t, _ = self._last
+        _, px, pz, d, t, _ = last
         contact = px + 1j * pz - d * 1j * t  # p - d g, the road normal g = i t
         return _xz(np.broadcast_to(contact, px.shape).T.ravel())
 
     @property
     def last_forces(self) -> np.ndarray:
         """Road forces (x, z) of the samples evaluated at the last step, (k, 2) [N]."""
-        if self._last is None:
+        last = self._last_evaluation()
+        if last is None:
             return np.zeros((0, 2))
-        samples, px, _, _, t, st = self._last
+        samples, px, _, _, t, st = last
         f = t * (st.tangential_force[samples] + 1j * st.normal_force[samples])
         return _xz(np.broadcast_to(f, px.shape).T.ravel())
 
@@ -365,6 +441,8 @@ class BrushTread:
         the elements that can touch the road are sampled (the bound of the module
         docstring). Arrays over samples are (s, e): sample k of the e-th sampled element.
         """
+        if self._kernel_args is not None:
+            return self._forces_compiled(data, dt)
         tread, ground = self.tread, self.ground
         self._kinematics(data.qpos, data.qvel)
         ends = self._ends
@@ -474,6 +552,7 @@ class BrushTread:
                 anchor -= omega_dt * (anchor_z + ground.drum.radius)
                 anchor_z += omega_dt * (ax - ground.drum.x)
             e = (px - anchor) * gz - (pz - anchor_z) * gx  # along the road tangent
+            np.copyto(e, 0.0, where=fresh)  # a landing root is undeflected (not rounding)
         e *= touch
         k_t = tread.brush_tangential_stiffness * share
         c_t = tread.brush_tangential_damping * share
@@ -487,11 +566,12 @@ class BrushTread:
         damp *= vt
         if slide.any():  # Coulomb: the force at the limit, against the deflection
             np.copysign(limit, -(e + 1e-30 * vt), out=ft, where=slide)
-            # A sliding bristle's root follows, so that its spring force stays at the limit.
+            # A sliding bristle's root follows, so that its spring alone carries the limit
+            # force, -k_t lag = f_t (a landing bristle that slides at once: against v_t).
+            lag = ft / -k_t
             if ground.flat:
-                np.subtract(s_road, np.sign(e) * limit / k_t, out=anchor, where=slide)
+                np.subtract(s_road, lag, out=anchor, where=slide)
             else:
-                lag = np.sign(e) * limit / k_t
                 np.subtract(cx, lag * gz, out=anchor, where=slide)
                 np.add(cz, lag * gx, out=anchor_z, where=slide)
             np.abs(ft * vt, out=damp, where=slide)
