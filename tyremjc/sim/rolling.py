@@ -55,11 +55,15 @@ ROLL_TYRE = TyreModelConfig(
 )
 _SERVO_GAIN = 2e5  # velocity servo gain of the road slide and the held spin [N s/m, N m s]
 _HEIGHT_GAIN = 5e6  # position servo of a fixed axle [N/m]
+_CHECK_INTERVAL = 5e-3  # time between divergence checks [s] (at most 200 steps)
 _HEIGHT_DAMPING = 2e4  # its damping [N s/m]
 _SPIN_MODES = ("free", "torque", "slip")
 #: Coarsest belt the rolling rig accepts [-] (docs/rolling.md: ripple 0.34 % at 64).
 MIN_M = 64
 _AXLES = ("free", "fixed")
+#: The recorded series of roll()'s callback, in the order of its rows.
+_REC_KEYS = ("t", "fx", "fz", "afx", "afz", "z", "w", "c", "d", "dt")
+_FLUSH_ROWS = 4096  # recorded rows kept as tuples before they go to the table
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -418,12 +422,17 @@ def roll(
     q_every = None if options.qpos_interval is None else max(1, round(options.qpos_interval / dt))
     n_steps = int(math.ceil(options.duration / dt - 1e-9))
     n_rec = n_steps // every + 1
-    rec = {k: np.zeros(n_rec) for k in ("t", "fx", "fz", "afx", "afz", "z", "w", "c", "d", "dt")}
+    rec_end = n_rec * every  # the r-th sample is recorded at step r every: none from here
+    # A recorded step appends one tuple of Python / NumPy scalars (no NumPy call per value);
+    # the rows go to the table in chunks of _FLUSH_ROWS (one conversion each).
+    table = np.zeros((n_rec, len(_REC_KEYS)))
+    pending: list[tuple[float, ...]] = []
+    recorded = 0  # rows in the table
+    step = 0
     frames: list[np.ndarray] = []
     frame_t: list[float] = []
     sms_tendons, _ = sms_inertia(model)
     sms_k = model.tendon_stiffness[sms_tendons] * tyre.damping
-    counter = {"step": 0, "rec": 0}
 
     # The data's arrays and the actuator indices, looked up once (each data.<array> access
     # builds a new NumPy view: 30-40 us a step at m = 64, docs/performance.md).
@@ -438,53 +447,91 @@ def roll(
     held = 0.0 if free_axle else fixed_height - unloaded - (options.load - weight) / _HEIGHT_GAIN
     ramps_end = 2.0 * options.ramp  # both ramps done: every factor is 1
 
+    load_full, ramp_time = options.load, options.ramp
+    slip, torque = options.spin == "slip", options.spin == "torque"
+    drive_torque = options.drive_torque
+    append = pending.append
+    # What mj_step computes from the state it starts from (the servos' forces, the damper
+    # forces and tendon velocities of the dissipation) is read at the next call: the
+    # recorded row's own time, not the step before (a one-step lag: 2 % of the cleat's
+    # Fx ringing at the default step). Per row: axle fx, axle fz, dissipation.
+    stepped = np.zeros((n_rec, 3))
+    owed: list = [None]  # (row, its qvel, its tread dissipation, its load) or None
+
+    def settle() -> None:
+        """Fills the owed row's servo forces and dissipation from the last mj_step."""
+        row, v_row, tread_d, load = owed[0]
+        v = ten_velocity[sms_tendons]
+        v *= v
+        stepped[row] = (
+            actuator_force[road_act],
+            # The vertical force the tyre transmits to the axle (static: the road's Fz).
+            load if free_axle else weight - actuator_force[height_act],
+            -float(qfrc_damper.dot(v_row)) + float(sms_k.dot(v)) + tread_d,
+        )
+        owed[0] = None
+
+    def flush() -> None:
+        nonlocal recorded
+        if pending:
+            table[recorded : recorded + len(pending)] = pending
+            recorded += len(pending)
+            pending.clear()
+
     def force(model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        k = counter["step"]
+        nonlocal step
+        k = step
+        step = k + 1
+        if owed[0] is not None:
+            settle()
         t = data.time
         if t >= ramps_end:
             ramp = blend = 1.0
-            load = options.load
+            load = load_full
         else:
-            ramp = min(1.0, t / options.ramp)
-            load = options.load * 0.5 * (1.0 - math.cos(math.pi * ramp))
-            second = min(1.0, max(0.0, t / options.ramp - 1.0))
+            ramp = min(1.0, t / ramp_time)
+            load = load_full * 0.5 * (1.0 - math.cos(math.pi * ramp))
+            second = min(1.0, max(0.0, t / ramp_time - 1.0))
             blend = 0.5 * (1.0 - math.cos(math.pi * second))
-        if options.spin == "slip":
+        if slip:
             ctrl[spin_act] = -omega0 + blend * (spin_target + omega0)
-        elif options.spin == "torque":
-            ctrl[spin_act] = -options.drive_torque * blend
+        elif torque:
+            ctrl[spin_act] = -drive_torque * blend
         q = tread.forces(model, data, dt)
         if free_axle:
             q[vert] += -(load - weight)  # with gravity on the masses: the road carries load
         else:  # the held height is ramped in like the load
             ctrl[height_act] = 0.5 * (1.0 - math.cos(math.pi * ramp)) * held
-        recording = k % every == 0 and counter["rec"] < n_rec
+        recording = k % every == 0 and k < rec_end
         if hook is not None:
             hook.apply(model, data, q, recording)
         qfrc_applied[:] = q
         if recording:
-            r = counter["rec"]
             st = tread.state
-            rec["t"][r] = t
-            rec["fx"][r] = tread.last_fx
-            rec["fz"][r] = tread.last_fz
-            rec["afx"][r] = actuator_force[road_act]
-            # The vertical force the tyre transmits to the axle (static: the road's Fz).
-            rec["afz"][r] = load if free_axle else weight - actuator_force[height_act]
-            rec["z"][r] = unloaded + qpos[vert_q]
-            rec["w"][r] = -qvel[spin]
-            touching = st.in_contact
-            if np.any(touching):
-                xs = tread.last_x[touching]
-                rec["c"][r] = float(xs.max() - xs.min())
-            v = ten_velocity[sms_tendons]
-            rec["d"][r] = -float(qfrc_damper @ qvel) + float(sms_k @ (v * v)) + st.dissipation
-            rec["dt"][r] = st.dissipation
-            counter["rec"] = r + 1
+            # contact_length is 0 when no sample touches; a road force implies a touching
+            # sample, so the (slower) any() is asked only when there is none.
+            touching = tread.last_fz != 0.0 or st.in_contact.any()
+            tread_d = st.dissipation
+            owed[0] = (recorded + len(pending), qvel.copy(), tread_d, load)
+            append(
+                (
+                    t,
+                    tread.last_fx,
+                    tread.last_fz,
+                    0.0,  # axle fx, fz and the dissipation: from the step (settle)
+                    0.0,
+                    unloaded + qpos[vert_q],
+                    -qvel[spin],
+                    tread.contact_length if touching else 0.0,
+                    0.0,
+                    tread_d,
+                )
+            )
+            if len(pending) == _FLUSH_ROWS:
+                flush()
         if q_every is not None and k % q_every == 0:
             frames.append(qpos.copy())
             frame_t.append(float(t))
-        counter["step"] = k + 1
 
     label = progress if isinstance(progress, str) else "roll"
     start = time.perf_counter()
@@ -495,7 +542,7 @@ def roll(
             data,
             options.duration,
             force=force,
-            check_every=max(1, min(200, round(1e-3 / dt))),
+            check_every=max(1, min(200, round(_CHECK_INTERVAL / dt))),
             progress=label if progress else False,
             what="rolling",
         )
@@ -506,8 +553,11 @@ def roll(
             f"damping ({tyre.sidewall_damping:g} N s/m^2), or --formulation exact."
         ) from e
     wall = time.perf_counter() - start
-    n = counter["rec"]
-    series = {k: v[:n] for k, v in rec.items()}
+    if owed[0] is not None:  # the last step's own values
+        settle()
+    flush()
+    table[:, [3, 4, 8]] = stepped
+    series = dict(zip(_REC_KEYS, np.ascontiguousarray(table[:recorded].T), strict=True))
     late = series["t"] >= options.duration - options.window
     # Above the road under the axle (x = V t): a road profile lifts the whole wheel.
     road_z = _profile_height(scene, options.speed * series["t"][late])
