@@ -6,7 +6,9 @@ measures it once): the exact model, the formulation at the exact model's step, a
 formulation at its own automatic step. The errors are RMS over the event (from 20 ms before
 the contact reaches the cleat to the end of the ringing) of the axle force difference, as a
 fraction of the exact peak: ``formulation`` (at the exact step: what the levers change),
-``step`` (own step against exact step) and ``total`` (what a user gets). The drop (default
+``step`` (own step against exact step) and ``total`` (what a user gets); the ``*_band_error``
+keys are the same errors with both signals low-passed at the band's top (300 Hz, zero phase:
+the content the formulation's contract covers). The drop (default
 drop test, m as given) is compared the same way on its ground force, from first contact on.
 
 Usage:
@@ -29,6 +31,7 @@ import numpy as np
 
 from tyremjc._atomic import write_text
 from tyremjc.build import spectrum
+from tyremjc.build.formulation import BAND_HZ
 from tyremjc.params import TyreParams
 from tyremjc.sim import cleat as cleat_sim
 from tyremjc.sim import drop as drop_sim
@@ -45,8 +48,41 @@ def rms_error(
     return float(np.sqrt(np.mean(diff**2)) / np.max(np.abs(y_ref[on])))
 
 
+def band_error(
+    t_ref: np.ndarray,
+    y_ref: np.ndarray,
+    t: np.ndarray,
+    y: np.ndarray,
+    start: float,
+    band_hz: float,
+) -> float:
+    """:func:`rms_error` of both signals low-passed at ``band_hz`` (zero phase) [-].
+
+    The formulation's contract is the band 0-``band_hz``: its modes above it are moved on
+    purpose, and a step of h cannot resolve content near 1/(2 h). Both series are put on
+    y_ref's (uniform) grid and filtered by a 4th-order Butterworth low-pass run forwards and
+    backwards (scipy.signal.sosfiltfilt: no phase lag, -6 dB at ``band_hz``); the RMS of the
+    difference from ``start`` on, over the filtered reference's peak.
+    """
+    from scipy import signal
+
+    dt = float(np.median(np.diff(t_ref)))
+    sos = signal.butter(4, band_hz, fs=1.0 / dt, output="sos")
+    inside = t_ref <= t[-1]
+    ref = signal.sosfiltfilt(sos, y_ref[inside])
+    other = signal.sosfiltfilt(sos, np.interp(t_ref[inside], t, y))
+    on = t_ref[inside] >= start
+    diff = other[on] - ref[on]
+    return float(np.sqrt(np.mean(diff**2)) / np.max(np.abs(ref[on])))
+
+
 def cleat_case(
-    params: TyreParams, m: int, speed_kmh: float, formulation: str, fractions: Sequence[float]
+    params: TyreParams,
+    m: int,
+    speed_kmh: float,
+    formulation: str,
+    fractions: Sequence[float],
+    band_hz: float = BAND_HZ,
 ) -> dict:
     """The cleat runs at one m and speed, and their errors.
 
@@ -84,6 +120,9 @@ def cleat_case(
         for name, key in (("at_exact_step", "formulation"), ("formulation", "total")):
             r = runs[name]
             out[f"{force}_{key}_error"] = rms_error(t0, y0, r.time, getattr(r, force), start)
+            out[f"{force}_{key}_band_error"] = band_error(
+                t0, y0, r.time, getattr(r, force), start, band_hz
+            )
         a, b = runs["at_exact_step"], runs["formulation"]
         out[f"{force}_step_error"] = rms_error(
             a.time, getattr(a, force), b.time, getattr(b, force), start
@@ -92,6 +131,9 @@ def cleat_case(
             r = runs[f"step_x{fraction:g}"]
             out[f"{force}_step_x{fraction:g}_error"] = rms_error(
                 t0, y0, r.time, getattr(r, force), start
+            )
+            out[f"{force}_step_x{fraction:g}_band_error"] = band_error(
+                t0, y0, r.time, getattr(r, force), start, band_hz
             )
         out[f"{force}_peak_exact_n"] = float(np.max(getattr(ref, force)))
         out[f"{force}_peak_n"] = float(np.max(getattr(runs["formulation"], force)))
@@ -169,11 +211,14 @@ def main(argv: Sequence[str] | None = None) -> int:
                 f"(formulation {100 * c['fz_formulation_error']:.3f}, step "
                 f"{100 * c['fz_step_error']:.3f}), Fx {100 * c['fx_total_error']:.3f} % "
                 f"(formulation {100 * c['fx_formulation_error']:.3f}, step "
-                f"{100 * c['fx_step_error']:.3f}); RTF {c['formulation_rtf']:.2f} vs exact "
+                f"{100 * c['fx_step_error']:.3f}); in the band (low-passed at "
+                f"{BAND_HZ:g} Hz) Fz {100 * c['fz_total_band_error']:.3f} %, Fx "
+                f"{100 * c['fx_total_band_error']:.3f} %; RTF {c['formulation_rtf']:.2f} vs exact "
                 f"{c['exact_rtf']:.4f}"
                 + "".join(
                     f"; at {x:g} of the step Fz {100 * c[f'fz_step_x{x:g}_error']:.3f} %, Fx "
-                    f"{100 * c[f'fx_step_x{x:g}_error']:.3f} %"
+                    f"{100 * c[f'fx_step_x{x:g}_error']:.3f} % (band "
+                    f"{100 * c[f'fx_step_x{x:g}_band_error']:.3f} %)"
                     for x in fractions
                 ),
                 flush=True,
