@@ -23,9 +23,11 @@ def default(params):
 
 def test_fixed_axle_carries_the_load_before_the_cleat(default):
     s = default.summary()
-    # The axle is held at the free roll's loaded radius: the static force is the load to
-    # the servo's and the speed's difference (measured +1.4 %).
-    assert s["fz_static_n"] == pytest.approx(3000.0, rel=0.03)
+    # The axle is held at the free roll's loaded radius: the static force (the 0.1 s before
+    # the tyre touches the cleat) is the free roll's load, measured -0.013 % (2999.6 N).
+    # Before the window ended at the touch it took in the impact's start (+1.4 %).
+    assert s["t_touch_s"] < s["t_cleat_s"]
+    assert s["fz_static_n"] == pytest.approx(3000.0, rel=5e-4)
     assert s["fz_peak_n"] > 1.5 * s["fz_static_n"]
     assert s["fx_peak_n"] > 500 and s["fx_min_n"] < -500
 

@@ -106,9 +106,28 @@ class CleatResult:
         """Amplitude spectrum of the free ringing of ``fz`` or ``fx`` [Hz], [N]."""
         return _spectrum(self.time, getattr(self, name), self.t_free)
 
+    @property
+    def t_touch(self) -> float:
+        """When the unloaded tread circle reaches the cleat's front top edge [s].
+
+        The round tyre meets a cleat of height h ahead of its contact patch: with the axle
+        at height H (its mean before the cleat) and the tread's outer radius R_o, at the
+        axle distance sqrt(R_o^2 - (H - h)^2) from the front face (6 ms before
+        ``t_cleat`` at 40 km/h for the 10 mm cleat). The static values end there.
+        """
+        o = self.options
+        tyre = o.rig.tyre
+        outer = self.roll.params.radius + tyre.tread.radius
+        early = (self.time > self.t_cleat - 0.1) & (self.time < self.t_cleat - 0.05)
+        lift = float(np.mean(self.roll.axle_height[early])) - o.cleat.height
+        reach = math.sqrt(max(outer * outer - lift * lift, 0.0))
+        return (o.cleat.x - 0.5 * o.cleat.length - reach) / o.rig.speed
+
     def summary(self) -> dict[str, object]:
         """JSON-ready values (keys of ``tyremjc cleat --json``)."""
-        before = (self.time > self.t_cleat - 0.1) & (self.time < self.t_cleat)
+        # Static: the 0.1 s before the tyre touches the cleat (1 ms margin).
+        t_touch = self.t_touch
+        before = (self.time > t_touch - 0.1) & (self.time < t_touch - 1e-3)
         o = self.options
         return {
             "fz_static_n": float(np.mean(self.fz[before])),
@@ -125,6 +144,7 @@ class CleatResult:
             "axle": o.axle,
             "axle_height_m": self.axle_height,
             "t_cleat_s": self.t_cleat,
+            "t_touch_s": t_touch,
             "t_free_s": self.t_free,
             "sim_time_s": self.roll.sim_time,
             "wall_time_s": self.roll.wall_time,
