@@ -1,11 +1,12 @@
-"""The Bloch spectrum of a formulation, and the cap and step it selects (pure NumPy).
+"""The Bloch spectrum of a formulation, and the cap and step it selects.
 
 Every formulation is block-circulant like the exact belt, so its frequencies are solved per
 wave number exactly: :func:`spectrum`, the stable timestep of the explicit integrators
 (:func:`stable_timestep`), the automatic timestep (:func:`timestep`), the ``sms`` cap
 (:func:`selective_cap`) and the radial accuracy against the exact model
-(:func:`radial_errors`) each cost O(m). No mujoco import: the model builder
-(:mod:`tyremjc.build.tyre`) asks this module for its step before it builds anything.
+(:func:`radial_errors`) each cost O(m). No model is built here: the model builder
+(:mod:`tyremjc.build.tyre`) asks this module for its step before it builds anything (the
+one MuJoCo behaviour the step depends on is probed once by :mod:`tyremjc.build.engine`).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import numpy as np
 import scipy.linalg
 
 from tyremjc import _naming as names
+from tyremjc.build import engine
 from tyremjc.build.config import Integrator
 from tyremjc.build.config import TyreModelConfig
 from tyremjc.build.formulation import DISCRETE_ACCURACY
@@ -530,19 +532,35 @@ def _spectral_radius(k_n, mass_n, c_implicit, c_total, z, h: float) -> float:
     return float(np.abs(np.linalg.eigvals(a)).max())
 
 
-def stable_timestep(params: TyreParams, config: TyreModelConfig, *, rtol: float = 1e-3) -> float:
+def stable_timestep(
+    params: TyreParams,
+    config: TyreModelConfig,
+    *,
+    rtol: float = 1e-3,
+    tendon_blocks_implicit: bool | None = None,
+) -> float:
     """Largest stable step of the explicit-stiffness integrators for the linear belt [s].
 
     Semi-implicit Euler on a fixed rim with the constraints held exactly, as MuJoCo does
     it: joint damping (sidewall, hinge) implicit; the tendon damping beta K explicit, but
-    under implicit and implicitfast its part inside the mass matrix's sparsity (each node's
-    own block) implicit. Found by bisection on the spectral radius of the per-wave-number
-    map. Contact and the soft constraints' own dynamics (stable for timeconst >= 2 h) are
-    not part of it.
+    under implicit and implicitfast in MuJoCo 4.1 its part inside the mass matrix's
+    sparsity (each node's own block) implicit (MuJoCo 4.2: all explicit). Found by
+    bisection on the spectral radius of the per-wave-number map. Contact and the soft
+    constraints' own dynamics (stable for timeconst >= 2 h) are not part of it.
+
+    Args:
+        params: The tyre.
+        config: The model (formulation, integrator, damping, m).
+        rtol: Relative tolerance of the bisection [-].
+        tendon_blocks_implicit: Whether the implicit integrators take the tendon damping's
+            node blocks implicitly; None: as the installed MuJoCo does
+            (:func:`tyremjc.build.engine.tendon_blocks_implicit`).
 
     Returns:
         The step [s], to a relative tolerance rtol.
     """
+    if tendon_blocks_implicit is None:
+        tendon_blocks_implicit = engine.tendon_blocks_implicit()
     f = config.formulation
     k_n, mass_n, damp, g_n = _bloch_parts(params, config, f, inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
@@ -550,7 +568,10 @@ def stable_timestep(params: TyreParams, config: TyreModelConfig, *, rtol: float 
     joint = np.diag(damp).astype(complex)
     c_total = joint + c_tendon
     c_implicit = np.broadcast_to(joint, k_n.shape)
-    if config.integrator in (Integrator.IMPLICIT, Integrator.IMPLICITFAST):
+    if tendon_blocks_implicit and config.integrator in (
+        Integrator.IMPLICIT,
+        Integrator.IMPLICITFAST,
+    ):
         c_implicit = c_implicit + c_self
 
     def stable(h: float) -> bool:

@@ -170,10 +170,9 @@ class BrushTread:
                 "backend 'numba' needs the numba package (pip install numba); "
                 "backend 'numpy' needs nothing."
             )
-        #: The implementation of :meth:`forces`: ``numba`` (compiled) or ``numpy``.
-        self.backend = "numba" if backend == "auto" and tread_kernel.AVAILABLE else backend
-        if self.backend == "auto":
-            self.backend = "numpy"
+        if backend == "auto":
+            backend = "numba" if tread_kernel.AVAILABLE else "numpy"
+        self.backend = backend
         self.m, self.a, self.tread = m, dofs_per_node, tread
         self.radius = params.radius
         self.ground = Ground(scene)
@@ -399,10 +398,9 @@ class BrushTread:
         """Extent along the road of the samples touching at the last step [m] (0 if none)."""
         if self._last is _COMPILED:  # the kernel measured it
             return self._contact_length
-        if self._last is not None:
-            px = self._last[1][self._state_b[0][self._last[0]]]
-        else:
+        if self._last is None:
             return 0.0
+        px = self._last[1][self._state_b[0][self._last[0]]]
         return float(np.maximum.reduce(px) - np.minimum.reduce(px)) if px.size else 0.0
 
     @property
