@@ -10,6 +10,7 @@ order).
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -140,3 +141,17 @@ def test_backend_is_checked_and_reported():
     assert tread_module.BrushTread(*args, backend="numpy").backend == "numpy"
     with pytest.raises(ValueError, match="backend must be one of auto, numba, numpy"):
         tread_module.BrushTread(*args, backend="c")
+
+
+def test_kernel_is_loaded_before_the_first_call():
+    # The tread loads the kernel for its own argument types when it is built, so that a
+    # roll's clock does not time the cache load: the signature the first forces() call
+    # dispatches to must already be there.
+    options = rolling.RollOptions()
+    model = rolling.roll_model(TyreParams(), options)
+    tread = tread_module.BrushTread(model, TyreParams(), 64, 3, options.tyre.tread, Scene())
+    before = list(tread_kernel.brush_forces.signatures)
+    assert before
+    data = mujoco.MjData(model)
+    tread.forces(model, data, float(model.opt.timestep))
+    assert list(tread_kernel.brush_forces.signatures) == before

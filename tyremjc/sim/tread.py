@@ -255,6 +255,7 @@ class BrushTread:
         self._kernel_args: tuple | None = None
         if self.backend == "numba":
             self._kernel_args = self._pack_kernel(xi)
+            tread_kernel.load(np.zeros(model.nq), np.zeros(model.nv), 0.0, 0.0, *self._kernel_args)
 
     def _pack_kernel(self, xi: np.ndarray) -> tuple:
         """The compiled kernel's arguments after (qpos, qvel, dt, drum angle)."""

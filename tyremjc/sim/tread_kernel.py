@@ -448,3 +448,12 @@ if AVAILABLE:
     brush_forces = _jit(_brush_forces)
 else:  # pragma: no cover - exercised only without numba
     brush_forces = None
+
+
+def load(*args: object) -> None:
+    """Loads the kernel for these arguments' types (compiles on a cold cache), not running it.
+
+    The first call of a process otherwise pays it inside the simulation's timing (about
+    0.25 s from the cache).
+    """
+    brush_forces.compile(tuple(numba.typeof(a) for a in args))
