@@ -16,8 +16,10 @@ Measures, on the rolling rig's model (``tyremjc.sim.rolling.roll_model``, beam+s
   ``tyremjc/sim/tread.py`` (e.g. ``git show HEAD~1:tyremjc/sim/tread.py > old.py``)
   interleaved with it, from the same brush state.
 * ``loop``: a Python ``mj_step`` loop vs ``mujoco.rollout.rollout`` (the C loop) on the
-  model with no per-step Python (tread off), and the cost of ``roll()``'s per-step callback
-  with the tread stubbed (zero forces), recording every step or every 5 steps.
+  model with no per-step Python (tread off), and a 0.6 s ``roll()`` split into its
+  ``mj_step`` calls, its tread calls and the rest (``roll()``'s own Python), each timed
+  inside the same roll (wall clock, ``time.perf_counter``, as the roll's own
+  ``wall_time``).
 
 Timings are CPU time of this process (``time.process_time``: robust on a shared machine),
 the median of ``--repeats`` repeats; compare ratios from the same run.
@@ -54,6 +56,7 @@ from tyremjc.build.config import Integrator
 from tyremjc.errors import SimulationDivergedError
 from tyremjc.params import TyreParams
 from tyremjc.sim import rolling
+from tyremjc.sim import stepping
 from tyremjc.sim.tread import BrushTread
 
 _TIMERS = ("STEP", "POSITION", "POS_KINEMATICS", "POS_MAKE", "VELOCITY", "CONSTRAINT", "ADVANCE")
@@ -240,12 +243,33 @@ def part_stable(ms: Sequence[int]) -> list[dict[str, object]]:
     return rows
 
 
-class _StubTread(BrushTread):
-    """The brush tread with zero forces: times ``roll()``'s own per-step Python."""
+class _TimedTread(BrushTread):
+    """The brush tread, adding up the time of its calls in :data:`_SPENT`."""
 
     def forces(self, model: mujoco.MjModel, data: mujoco.MjData, dt: float) -> np.ndarray:
-        """No force."""
-        return np.zeros(model.nv)
+        """The tread's forces, timed."""
+        start = time.perf_counter()
+        q = super().forces(model, data, dt)
+        _SPENT["tread"] += time.perf_counter() - start
+        return q
+
+
+class _TimedMujoco:
+    """``mujoco`` for :mod:`tyremjc.sim.stepping`, its ``mj_step`` timed in :data:`_SPENT`."""
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(mujoco, name)
+
+    @staticmethod
+    def mj_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """One timed step."""
+        start = time.perf_counter()
+        mujoco.mj_step(model, data)
+        _SPENT["mj_step"] += time.perf_counter() - start
+
+
+#: Wall-clock time [s] inside the timed calls of the current roll.
+_SPENT = {"tread": 0.0, "mj_step": 0.0}
 
 
 def _loop_costs(
@@ -270,7 +294,7 @@ def _loop_costs(
 
 
 def part_loop(ms: Sequence[int], steps: int, repeats: int) -> list[dict[str, object]]:
-    """Python mj_step loop vs the C rollout loop, and roll()'s callback overhead."""
+    """Python mj_step loop vs the C rollout loop, and where a roll()'s step goes."""
     rows = []
     params = TyreParams()
     for m in ms:
@@ -282,27 +306,28 @@ def part_loop(ms: Sequence[int], steps: int, repeats: int) -> list[dict[str, obj
             "rollout_us": 1e6 * c_s,
             "python_overhead_us": 1e6 * (loop_s - c_s),
         }
+        # A 0.6 s roll on its own clock (wall_time: from the first step to the last; the
+        # model build and the kernel load are before it), mj_step and the tread timed
+        # inside it on the same clock (time.perf_counter).
+        options = rolling.RollOptions().with_tyre(m=m)
+        parts: dict[str, list[float]] = {"roll": [], "mj_step": [], "tread": []}
         original = rolling.BrushTread
-        for label, interval, tread in (
-            ("roll_stub", 2e-4, _StubTread),
-            ("roll_stub_record5", 5 * float(model.opt.timestep), _StubTread),
-            ("roll_tread", 2e-4, original),
-        ):
-            options = _options(m).replace(record_interval=interval)
-            rolling.BrushTread = tread
-            try:
-                times = []
-                for _ in range(repeats):
-                    start = time.process_time()
-                    result = rolling.roll(params, options)
-                    times.append((time.process_time() - start) / result.steps)
-            finally:
-                rolling.BrushTread = original
-            row[f"{label}_us"] = 1e6 * statistics.median(times)
-            row[f"{label}_rtf"] = result.timestep / statistics.median(times)
-        row["roll_overhead_us"] = row["roll_stub_us"] - 1e6 * loop_s
-        row["recording_us"] = row["roll_stub_us"] - row["roll_stub_record5_us"]
-        row["tread_us"] = row["roll_tread_us"] - row["roll_stub_us"]
+        rolling.BrushTread, stepping.mujoco = _TimedTread, _TimedMujoco()
+        try:
+            for _ in range(repeats):
+                _SPENT.update(tread=0.0, mj_step=0.0)
+                result = rolling.roll(params, options)
+                parts["roll"].append(result.wall_time / result.steps)
+                parts["mj_step"].append(_SPENT["mj_step"] / result.steps)
+                parts["tread"].append(_SPENT["tread"] / result.steps)
+        finally:
+            rolling.BrushTread, stepping.mujoco = original, mujoco
+        for name, values in parts.items():
+            row[f"{name}_in_roll_us"] = 1e6 * statistics.median(values)
+        row["roll_rest_us"] = (
+            row["roll_in_roll_us"] - row["mj_step_in_roll_us"] - row["tread_in_roll_us"]
+        )
+        row["roll_rtf"] = result.timestep / (1e-6 * row["roll_in_roll_us"])
         rows.append(row)
     return rows
 
