@@ -87,6 +87,26 @@ def test_bad_options_name_the_parameter(changes, pattern):
         cleat.CleatOptions(**changes)
 
 
+def test_a_lead_too_short_for_the_static_window_is_refused_before_the_run(params):
+    # 3 km/h, a 20 mm cleat, the axle held at 301.8 mm: the 310 mm tread circle touches
+    # the cleat's edge sqrt(0.31^2 - 0.2818^2) = 129.2 mm ahead of its face, 107 ms of
+    # rolling before the patch (40 mm half-length) reaches it; with 0.1 s of ramps and
+    # 1 ms of margin a 0.2 s lead leaves -8 ms of static window, 20 ms needs 0.228 s.
+    rig = rolling.RollOptions(speed=3 / 3.6, axle_height=0.3018)
+    options = cleat.CleatOptions(rig=rig, cleat=Cleat(height=0.02, length=0.02), lead=0.2)
+    with pytest.raises(ValueError, match=r"lead must be at least 0.228 s here \(got 0.2 s\)"):
+        cleat.cleat_test(params, options)
+
+
+def test_a_free_axle_touches_the_cleat_when_the_held_one_does(params, default):
+    # The free axle's height (its mean before the earliest possible touch) puts the touch
+    # where the held axle's does: the free roll's loaded radius. Measured: 0.08 ms apart.
+    free = cleat.cleat_test(params, cleat.CleatOptions(axle="free"))
+    assert free.t_touch == pytest.approx(default.t_touch, abs=2e-4)
+    start, end = free.static_window
+    assert start >= 2 * free.options.rig.ramp and end - start == pytest.approx(0.099)
+
+
 def test_a_large_drum_cleat_approaches_the_flat_road(params, default):
     # A cleat on a 40 m drum (its surface in the drum's turning frame, the axle held)
     # against the same cleat on the flat road: measured Fz peak +0.2 %, Fx peak -5.4 %,

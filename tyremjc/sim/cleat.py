@@ -28,7 +28,7 @@ from tyremjc.sim.rolling import RollOptions
 from tyremjc.sim.rolling import RollResult
 from tyremjc.sim.rolling import roll
 
-__all__ = ["CleatOptions", "CleatResult", "cleat_test", "dominant_frequency"]
+__all__ = ["CleatOptions", "CleatResult", "cleat_test", "dominant_frequency", "touch_reach"]
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -111,23 +111,41 @@ class CleatResult:
         """When the unloaded tread circle reaches the cleat's front top edge [s].
 
         The round tyre meets a cleat of height h ahead of its contact patch: with the axle
-        at height H (its mean before the cleat) and the tread's outer radius R_o, at the
-        axle distance sqrt(R_o^2 - (H - h)^2) from the front face (6 ms before
-        ``t_cleat`` at 40 km/h for the 10 mm cleat). The static values end there.
+        at height H and the tread's outer radius R_o, at the axle distance
+        sqrt(R_o^2 - (H - h)^2) from the front face (6 ms before ``t_cleat`` at 40 km/h for
+        the 10 mm cleat). H is the held height (fixed axle), else the mean axle height over
+        the 50 ms before the earliest possible touch (a reach of R_o), after the ramps. The
+        static values end there.
         """
         o = self.options
-        tyre = o.rig.tyre
-        outer = self.roll.params.radius + tyre.tread.radius
-        early = (self.time > self.t_cleat - 0.1) & (self.time < self.t_cleat - 0.05)
-        lift = float(np.mean(self.roll.axle_height[early])) - o.cleat.height
-        reach = math.sqrt(max(outer * outer - lift * lift, 0.0))
-        return (o.cleat.x - 0.5 * o.cleat.length - reach) / o.rig.speed
+        outer = self.roll.params.radius + o.rig.tyre.tread.radius
+        front = o.cleat.x - 0.5 * o.cleat.length
+        height = self.axle_height
+        if height is None:
+            earliest = (front - outer) / o.rig.speed
+            start = max(earliest - 0.05, 2.0 * o.rig.ramp)
+            early = (self.time > start) & (self.time < earliest - 1e-3)
+            if early.any():
+                height = float(np.mean(self.roll.axle_height[early]))
+            else:  # a short lead at a low speed: the last sample before the earliest touch
+                last = max(int(np.searchsorted(self.time, earliest)) - 1, 0)
+                height = float(self.roll.axle_height[last])
+        return (front - touch_reach(outer, height, o.cleat.height)) / o.rig.speed
+
+    @property
+    def static_window(self) -> tuple[float, float]:
+        """The static values' window (start, end) [s].
+
+        Up to 0.1 s, after the ramps, ending 1 ms before the tyre touches the cleat.
+        """
+        t_touch = self.t_touch
+        return max(t_touch - 0.1, 2.0 * self.options.rig.ramp), t_touch - 1e-3
 
     def summary(self) -> dict[str, object]:
         """JSON-ready values (keys of ``tyremjc cleat --json``)."""
-        # Static: the 0.1 s before the tyre touches the cleat (1 ms margin).
         t_touch = self.t_touch
-        before = (self.time > t_touch - 0.1) & (self.time < t_touch - 1e-3)
+        start, end = self.static_window
+        before = (self.time > start) & (self.time < end)
         o = self.options
         return {
             "fz_static_n": float(np.mean(self.fz[before])),
@@ -155,6 +173,18 @@ class CleatResult:
         }
 
 
+def touch_reach(outer: float, axle_height: float, cleat_height: float) -> float:
+    """Axle distance ahead of a cleat's front face at which the tread circle touches it [m].
+
+    Args:
+        outer: The tread's outer radius R_o [m].
+        axle_height: The axle's height H above the road [m].
+        cleat_height: The cleat's height h [m].
+    """
+    lift = axle_height - cleat_height
+    return math.sqrt(max(outer * outer - lift * lift, 0.0))
+
+
 def _spectrum(t: np.ndarray, y: np.ndarray, start: float) -> tuple[np.ndarray, np.ndarray]:
     sel = t >= start
     seg = y[sel] - np.polyval(np.polyfit(t[sel], y[sel], 1), t[sel])  # linear detrend
@@ -171,6 +201,10 @@ def dominant_frequency(t: np.ndarray, y: np.ndarray, start: float, min_freq: flo
     f, s = _spectrum(t, y, start)
     s = np.where(f >= min_freq, s, 0.0)
     return float(f[np.argmax(s)])
+
+
+#: Shortest static window (before the tyre touches the cleat, after the ramps) [s].
+_MIN_STATIC = 0.02
 
 
 def cleat_test(
@@ -200,6 +234,17 @@ def cleat_test(
         contact = 0.08
     half = 0.5 * contact
     x_cleat = rig.speed * options.lead + half + 0.5 * options.cleat.length
+    if height is not None:  # the static window is known before the run: check it now
+        outer = params.radius + rig.tyre.tread.radius
+        reach = touch_reach(outer, height, options.cleat.height)
+        static = options.lead + (half - reach) / rig.speed - 1e-3 - 2.0 * rig.ramp
+        if static < _MIN_STATIC:
+            need = options.lead + _MIN_STATIC - static
+            raise ValueError(
+                f"lead must be at least {need:.3g} s here (got {options.lead:g} s): the tyre "
+                f"touches the cleat {reach * 1e3:.0f} mm ahead of it, and the static window "
+                f"after the {2 * rig.ramp:g} s of ramps needs {_MIN_STATIC:g} s."
+            )
     cleat = dataclasses.replace(options.cleat, x=x_cleat)
     t_cleat = options.lead
     t_free = (x_cleat + 0.5 * options.cleat.length + half) / rig.speed
