@@ -11,6 +11,7 @@ order).
 from __future__ import annotations
 
 import mujoco
+import numba
 import numpy as np
 import pytest
 
@@ -81,6 +82,7 @@ class _Twin:
         return q_ref
 
     def _note(self, key, value):
+        assert np.isfinite(value), (key, value)  # max() would drop a NaN
         self.worst[key] = max(self.worst[key], value)
 
 
@@ -143,15 +145,25 @@ def test_backend_is_checked_and_reported():
         tread_module.BrushTread(*args, backend="c")
 
 
-def test_kernel_is_loaded_before_the_first_call():
+def test_kernel_is_loaded_for_the_types_of_its_first_call(monkeypatch):
     # The tread loads the kernel for its own argument types when it is built, so that a
-    # roll's clock does not time the cache load: the signature the first forces() call
-    # dispatches to must already be there.
+    # roll's clock does not time the cache load: the types it loads must be those of the
+    # first forces() call (a spy, as other tests of this file compile the same types).
+    loaded, called = [], []
+    real_load, real_kernel = tread_kernel.load, tread_kernel.brush_forces
+
+    def load(*args):
+        loaded.append([numba.typeof(a) for a in args])
+        real_load(*args)
+
+    def kernel(*args):
+        called.append([numba.typeof(a) for a in args])
+        return real_kernel(*args)
+
+    monkeypatch.setattr(tread_kernel, "load", load)
     options = rolling.RollOptions()
     model = rolling.roll_model(TyreParams(), options)
     tread = tread_module.BrushTread(model, TyreParams(), 64, 3, options.tyre.tread, Scene())
-    before = list(tread_kernel.brush_forces.signatures)
-    assert before
-    data = mujoco.MjData(model)
-    tread.forces(model, data, float(model.opt.timestep))
-    assert list(tread_kernel.brush_forces.signatures) == before
+    monkeypatch.setattr(tread_kernel, "brush_forces", kernel)
+    tread.forces(model, mujoco.MjData(model), float(model.opt.timestep))
+    assert len(loaded) == 1 and called == loaded
