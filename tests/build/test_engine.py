@@ -7,6 +7,9 @@ import numpy as np
 import pytest
 
 from tyremjc.build import engine
+from tyremjc.build import spectrum
+from tyremjc.build.config import TyreModelConfig
+from tyremjc.params import TyreParams
 
 
 def _solve(damping_matrix: np.ndarray) -> np.ndarray:
@@ -32,7 +35,7 @@ def test_installed_mujoco_matches_one_known_treatment():
     forms = engine.closed_forms()
     matches = [k for k, f in forms.items() if np.allclose(v, f, atol=1e-12)]
     assert matches in (["blocks"], ["explicit"]), (v, forms)
-    assert engine.tendon_blocks_implicit() is (matches == ["blocks"])
+    assert engine.tendon_damping() == matches[0]
 
 
 @pytest.mark.skipif(
@@ -40,4 +43,32 @@ def test_installed_mujoco_matches_one_known_treatment():
 )
 def test_known_versions():
     # Measured 2026-12-22: 4.1.0 gives (2/3, 1/3), 4.2.0 gives (1/2, 1/2).
-    assert engine.tendon_blocks_implicit() is mujoco.__version__.startswith("4.1.")
+    expected = "blocks" if mujoco.__version__.startswith("4.1.") else "explicit"
+    assert engine.tendon_damping() == expected
+
+
+def test_unknown_treatment_is_taken_as_explicit_with_a_warning(monkeypatch):
+    engine.tendon_damping.cache_clear()
+    monkeypatch.setattr(engine, "probe_velocities", lambda: np.array([0.9, 0.1]))
+    try:
+        with pytest.warns(RuntimeWarning, match="does not know"):
+            assert engine.tendon_damping() == "explicit"
+    finally:
+        engine.tendon_damping.cache_clear()
+
+
+def test_more_implicit_damping_allows_a_larger_step():
+    # exact m = 16, beta 2e-5: explicit < node blocks implicit < all implicit (the Bloch
+    # bound under each treatment; Euler ignores the choice).
+    params = TyreParams()
+    config = TyreModelConfig(m=16, formulation="exact", damping=2e-5, sidewall_damping=50.0)
+    steps = {
+        t: spectrum.stable_timestep(params, config, tendon_damping=t) for t in engine.TREATMENTS
+    }
+    assert steps["explicit"] < 0.9 * steps["blocks"] < 0.9 * steps["full"]
+    euler = config.replace(integrator="euler")
+    assert spectrum.stable_timestep(params, euler, tendon_damping="full") == (
+        spectrum.stable_timestep(params, euler, tendon_damping="blocks")
+    )
+    with pytest.raises(ValueError, match=r"tendon_damping must be one of \['blocks'"):
+        spectrum.stable_timestep(params, config, tendon_damping="implicit")

@@ -5,18 +5,19 @@ MuJoCo 4.1 integrates the damping of a fixed tendon across bodies partly implici
 sparsity (each body's own dofs) go into the implicit solve, the coupling between bodies
 stays explicit. MuJoCo 4.2 takes all of it explicitly, as Euler does. The belt's beta K
 damping lives on such tendons, so its stable step depends on which (docs/performance.md,
-"What sets the step"). :func:`tendon_blocks_implicit` steps a two-slider model once and
-compares the velocities with both closed forms, rather than trusting a version number.
+"What sets the step"). :func:`tendon_damping` steps a two-slider model once and compares
+the velocities with the closed forms, rather than trusting a version number.
 """
 
 from __future__ import annotations
 
 import functools
+import warnings
 
 import mujoco
 import numpy as np
 
-__all__ = ["tendon_blocks_implicit"]
+__all__ = ["TREATMENTS", "closed_forms", "probe_velocities", "tendon_damping"]
 
 _H = 0.01  # step [s]
 _B = 50.0  # tendon damping [N s/m]; unit masses, so h b / m = 0.5
@@ -59,22 +60,29 @@ def closed_forms() -> dict[str, np.ndarray]:
     return {"explicit": explicit, "blocks": blocks, "full": full}
 
 
-@functools.cache
-def tendon_blocks_implicit() -> bool:
-    """Whether ``implicit``/``implicitfast`` take a multi-body tendon's own-body blocks implicitly.
+#: What :func:`tendon_damping` can answer.
+TREATMENTS = ("blocks", "explicit", "full")
 
-    Raises:
-        RuntimeError: The installed MuJoCo matches neither known treatment (the step rule
-            would be guessing).
+
+@functools.cache
+def tendon_damping() -> str:
+    """How ``implicit``/``implicitfast`` integrate the damping of a tendon across bodies.
+
+    Returns:
+        ``blocks`` (each body's own block of J^T b J implicit, the coupling explicit: MuJoCo
+        4.1), ``explicit`` (all of it explicit: MuJoCo 4.2) or ``full`` (all implicit). A
+        MuJoCo that matches none of them gets ``explicit``, the smallest stable step of the
+        three, with a warning.
     """
     v = probe_velocities()
-    forms = closed_forms()
-    if np.allclose(v, forms["blocks"], atol=1e-12):
-        return True
-    if np.allclose(v, forms["explicit"], atol=1e-12):
-        return False
-    raise RuntimeError(
+    for name, form in closed_forms().items():
+        if np.allclose(v, form, atol=1e-12):
+            return name
+    warnings.warn(
         f"MuJoCo {mujoco.__version__} integrates tendon damping in a way tyremjc does not "
-        f"know (one step gave {v}, expected {forms['blocks']} or {forms['explicit']}); "
-        "the automatic timestep may be unstable: set --timestep and report this."
+        f"know (one step gave {v}); the step rule takes it as explicit (the smallest "
+        "stable step). Please report this.",
+        RuntimeWarning,
+        stacklevel=2,
     )
+    return "explicit"

@@ -537,7 +537,7 @@ def stable_timestep(
     config: TyreModelConfig,
     *,
     rtol: float = 1e-3,
-    tendon_blocks_implicit: bool | None = None,
+    tendon_damping: str | None = None,
 ) -> float:
     """Largest stable step of the explicit-stiffness integrators for the linear belt [s].
 
@@ -552,15 +552,14 @@ def stable_timestep(
         params: The tyre.
         config: The model (formulation, integrator, damping, m).
         rtol: Relative tolerance of the bisection [-].
-        tendon_blocks_implicit: Whether the implicit integrators take the tendon damping's
-            node blocks implicitly; None: as the installed MuJoCo does
-            (:func:`tyremjc.build.engine.tendon_blocks_implicit`).
+        tendon_damping: How the implicit integrators take the tendon damping, one of
+            :data:`tyremjc.build.engine.TREATMENTS`; None: as the installed MuJoCo does
+            (:func:`tyremjc.build.engine.tendon_damping`, asked only for those
+            integrators).
 
     Returns:
         The step [s], to a relative tolerance rtol.
     """
-    if tendon_blocks_implicit is None:
-        tendon_blocks_implicit = engine.tendon_blocks_implicit()
     f = config.formulation
     k_n, mass_n, damp, g_n = _bloch_parts(params, config, f, inertia_scale(params, config, f))
     z = _reduce(k_n, g_n)
@@ -568,11 +567,16 @@ def stable_timestep(
     joint = np.diag(damp).astype(complex)
     c_total = joint + c_tendon
     c_implicit = np.broadcast_to(joint, k_n.shape)
-    if tendon_blocks_implicit and config.integrator in (
-        Integrator.IMPLICIT,
-        Integrator.IMPLICITFAST,
-    ):
-        c_implicit = c_implicit + c_self
+    if config.integrator in (Integrator.IMPLICIT, Integrator.IMPLICITFAST):
+        treatment = engine.tendon_damping() if tendon_damping is None else tendon_damping
+        if treatment not in engine.TREATMENTS:
+            raise ValueError(
+                f"tendon_damping must be one of {list(engine.TREATMENTS)}, got {treatment!r}."
+            )
+        if treatment == "blocks":
+            c_implicit = c_implicit + c_self
+        elif treatment == "full":
+            c_implicit = np.broadcast_to(c_total, k_n.shape)
 
     def stable(h: float) -> bool:
         return _spectral_radius(k_n, mass_n, c_implicit, c_total, z, h) <= 1.0 + 1e-9
