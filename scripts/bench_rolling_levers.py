@@ -266,10 +266,11 @@ class _TimedMujoco:
         start = time.perf_counter()
         mujoco.mj_step(model, data)
         _SPENT["mj_step"] += time.perf_counter() - start
+        _SPENT["steps"] += 1
 
 
-#: Wall-clock time [s] inside the timed calls of the current roll.
-_SPENT = {"tread": 0.0, "mj_step": 0.0}
+#: Wall-clock time [s] inside the timed calls of the current roll (and its mj_step count).
+_SPENT = {"tread": 0.0, "mj_step": 0.0, "steps": 0}
 
 
 def _loop_costs(
@@ -310,23 +311,24 @@ def part_loop(ms: Sequence[int], steps: int, repeats: int) -> list[dict[str, obj
         # model build and the kernel load are before it), mj_step and the tread timed
         # inside it on the same clock (time.perf_counter).
         options = rolling.RollOptions().with_tyre(m=m)
-        parts: dict[str, list[float]] = {"roll": [], "mj_step": [], "tread": []}
+        parts: dict[str, list[float]] = {"roll": [], "mj_step": [], "tread": [], "rest": []}
         original = rolling.BrushTread
         rolling.BrushTread, stepping.mujoco = _TimedTread, _TimedMujoco()
         try:
             for _ in range(repeats):
-                _SPENT.update(tread=0.0, mj_step=0.0)
+                _SPENT.update(tread=0.0, mj_step=0.0, steps=0)
                 result = rolling.roll(params, options)
-                parts["roll"].append(result.wall_time / result.steps)
-                parts["mj_step"].append(_SPENT["mj_step"] / result.steps)
-                parts["tread"].append(_SPENT["tread"] / result.steps)
+                n = result.steps
+                parts["roll"].append(result.wall_time / n)
+                parts["mj_step"].append(_SPENT["mj_step"] / n)
+                parts["tread"].append(_SPENT["tread"] / n)
+                parts["rest"].append((result.wall_time - _SPENT["mj_step"] - _SPENT["tread"]) / n)
         finally:
             rolling.BrushTread, stepping.mujoco = original, mujoco
         for name, values in parts.items():
             row[f"{name}_in_roll_us"] = 1e6 * statistics.median(values)
-        row["roll_rest_us"] = (
-            row["roll_in_roll_us"] - row["mj_step_in_roll_us"] - row["tread_in_roll_us"]
-        )
+        row["timed_steps"] = _SPENT["steps"]
+        row["steps"] = result.steps
         row["roll_rtf"] = result.timestep / (1e-6 * row["roll_in_roll_us"])
         rows.append(row)
     return rows
