@@ -74,6 +74,9 @@ LEVERS: dict[str, dict[str, object] | None] = {
     "jacobian dense": {"jacobian": mujoco.mjtJacobian.mjJAC_DENSE},
     "jacobian sparse": {"jacobian": mujoco.mjtJacobian.mjJAC_SPARSE},
     "integrator Euler": {"integrator": mujoco.mjtIntegrator.mjINT_EULER},
+    "integrator implicit": {"integrator": mujoco.mjtIntegrator.mjINT_IMPLICIT},
+    "integrator RK4": {"integrator": mujoco.mjtIntegrator.mjINT_RK4},
+    "integrator discrete": {"integrator": mujoco.mjtIntegrator.mjINT_DISCRETE},
 }
 
 
