@@ -138,8 +138,7 @@ class CleatResult:
 
         Up to 0.1 s, after the ramps, ending 1 ms before the tyre touches the cleat.
         """
-        t_touch = self.t_touch
-        return max(t_touch - 0.1, 2.0 * self.options.rig.ramp), t_touch - 1e-3
+        return _static_window(self.t_touch, self.options.rig.ramp)
 
     def summary(self) -> dict[str, object]:
         """JSON-ready values (keys of ``tyremjc cleat --json``)."""
@@ -183,6 +182,11 @@ def touch_reach(outer: float, axle_height: float, cleat_height: float) -> float:
     """
     lift = axle_height - cleat_height
     return math.sqrt(max(outer * outer - lift * lift, 0.0))
+
+
+def _static_window(t_touch: float, ramp: float) -> tuple[float, float]:
+    """Up to 0.1 s after both ramps, ending 1 ms before the touch [s]."""
+    return max(t_touch - 0.1, 2.0 * ramp), t_touch - 1e-3
 
 
 def _spectrum(t: np.ndarray, y: np.ndarray, start: float) -> tuple[np.ndarray, np.ndarray]:
@@ -237,9 +241,9 @@ def cleat_test(
     if height is not None:  # the static window is known before the run: check it now
         outer = params.radius + rig.tyre.tread.radius
         reach = touch_reach(outer, height, options.cleat.height)
-        static = options.lead + (half - reach) / rig.speed - 1e-3 - 2.0 * rig.ramp
-        if static < _MIN_STATIC:
-            need = options.lead + _MIN_STATIC - static
+        start, end = _static_window(options.lead + (half - reach) / rig.speed, rig.ramp)
+        if end - start < _MIN_STATIC:  # a short window starts where the ramps end
+            need = options.lead + _MIN_STATIC - (end - start)
             raise ValueError(
                 f"lead must be at least {need:.3g} s here (got {options.lead:g} s): the tyre "
                 f"touches the cleat {reach * 1e3:.0f} mm ahead of it, and the static window "
