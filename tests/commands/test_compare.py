@@ -28,12 +28,11 @@ NAMES = [
     "relaxation_length_lateral_m",
     "peak_fy_ratio",
 ]
-# ExternData's sample.tir has no [STRUCTURAL]: these have no file value.
+# ExternData's sample.tir has no [STRUCTURAL]: these have no file value (its relaxation
+# lengths come from its PTX/PTY coefficients instead).
 NO_STRUCTURAL = [
     "freq_long_hz",
     "longitudinal_stiffness_n_per_m",
-    "relaxation_length_longitudinal_m",
-    "relaxation_length_lateral_m",
 ]
 SHORT = ["--m", "64", "--duration", "0.25", "--window", "0.1", "--workers", "1"]
 

@@ -81,8 +81,12 @@ def test_mf61_steady_state_by_hand(mf61):
     assert s.rolling_resistance_n == pytest.approx(-MY_61 / R0, rel=1e-12)  # 34.48 N
     assert s.mu_x == pytest.approx(1.0422, rel=1e-12)  # PDX1
     assert s.mu_y == pytest.approx(0.8785, rel=1e-12)  # |PDY1|
-    # No [STRUCTURAL]: the MF 6.x relaxation lengths (sigma = K / c) are not available.
-    assert s.sigma_kappa_m is None and "[STRUCTURAL]" in s.relaxation_method
+    # No [STRUCTURAL] (sigma = K / c): the file's PTX/PTY coefficients, by hand at FNOMIN
+    # (dfz = 0, LFZO = LSGKP = LSGAL = 1): sigma_kappa = Fz0 PTX1 R0 / Fz0 = PTX1 R0,
+    # sigma_alpha = PTY1 sin(2 atan(1 / PTY2)) R0.
+    assert s.sigma_kappa_m == pytest.approx(1.98 * R0, rel=1e-12)  # 0.6207 m
+    assert s.sigma_alpha_m == pytest.approx(1.8 * math.sin(2 * math.atan(1 / 1.8)) * R0, rel=1e-12)
+    assert "no [STRUCTURAL]" in s.relaxation_method
 
 
 def test_mf61_off_nominal_load_and_pressure_by_hand(mf61):

@@ -22,7 +22,11 @@ quantity                             model (rig or theory)          / file (MF, 
 The relaxation lengths are MF 6.x's definition on both sides (Besselink et al. 2010, eqs.
 17-19): slip stiffness over the carcass stiffness at the contact, the model's from its own
 rigs (the slip stiffness of the cornering rig at alpha = 0, the plate stiffnesses), not from
-a transient. Magnitudes are compared (the file's Kya is negative in ISO W); ``signs_agree``
+a transient. A file without [STRUCTURAL] stiffnesses gives its relaxation lengths from its
+PTX1-3, PTY1-2 coefficients instead (the MF 5.2 forms, which MF 6.x files keep:
+:meth:`tyremjc.theory.magic_formula.MagicFormula.relaxation_lengths`; the quantity's
+``note`` says which); the model's lateral one is checked against its step steer in
+docs/cornering.md. Magnitudes are compared (the file's Kya is negative in ISO W); ``signs_agree``
 says whether dFy/dalpha, dFy/dgamma and the trail have the file's signs (ISO 8855 and
 TYDEX/ISO W agree for these). A quantity the file lacks has ``tir`` None and the reader's
 reason. The curves Fx(kappa), Fy(alpha), Mz(alpha) of the rigs come with the MF's at the same

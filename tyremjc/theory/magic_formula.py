@@ -371,25 +371,28 @@ class MagicFormula:
         """(sigma_kappa [m], sigma_alpha [m], method) at zero camber.
 
         MF 6.x: |Kxk| / c_x and |Kya| / c_y (Besselink 2010 eqs. 17-19, c from
-        [STRUCTURAL]); MF 5.2: the PTX/PTY forms (module docstring).
+        [STRUCTURAL]); MF 5.2, and MF 6.x without [STRUCTURAL] stiffnesses: the PTX/PTY
+        forms (module docstring; the 6.x files keep these coefficients).
 
         Raises:
-            TirKeyError: MF 6.x without [STRUCTURAL] stiffnesses; MF 5.2 without PTX1/PTY1/PTY2.
+            TirKeyError: Neither [STRUCTURAL] stiffnesses (MF 6.x) nor PTX1/PTY1/PTY2.
         """
         fz_, fz0p, dfz, dpi = self._loads(fz, self._pressure(p))
         c = self._c
-        if not self.is_52:
-            if self.c_x is None or self.c_y is None:
-                raise TirKeyError(
-                    f"{self.source}: MF {self.version} relaxation lengths need [STRUCTURAL] "
-                    "LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS (sigma = K / c)."
-                )
+        transient = c("PTX1") != 0.0 and c("PTY1") != 0.0 and c("PTY2") != 0.0
+        if not self.is_52 and (self.c_x is None or self.c_y is None) and not transient:
+            raise TirKeyError(
+                f"{self.source}: MF {self.version} relaxation lengths need [STRUCTURAL] "
+                "LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS (sigma = K / c), or the "
+                "relaxation-length coefficients PTX1, PTY1, PTY2."
+            )
+        if not self.is_52 and self.c_x is not None and self.c_y is not None:
             cx = self.c_x * (1 + c("PCFX1") * dfz + c("PCFX2") * dfz**2) * (1 + c("PCFX3") * dpi)
             cy = self.c_y * (1 + c("PCFY1") * dfz + c("PCFY2") * dfz**2) * (1 + c("PCFY3") * dpi)
             kxk = self.fx0_factors(fz=fz, p=p)["K"]
             kya = self.fy0_factors(fz=fz, p=p)["K"]
             return abs(kxk) / cx, abs(kya) / cy, "K/c (MF-Swift, Besselink 2010 eqs. 17-19)"
-        if c("PTX1") == 0.0 or c("PTY1") == 0.0 or c("PTY2") == 0.0:
+        if not transient:
             raise TirKeyError(
                 f"{self.source}: MF 5.2 relaxation lengths need nonzero PTX1, PTY1 and PTY2."
             )
@@ -397,7 +400,10 @@ class MagicFormula:
         sx *= self.r0 / self.fz0 * c("LSGKP")
         sy = c("PTY1") * math.sin(2.0 * math.atan(fz_ / (c("PTY2") * fz0p)))
         sy *= self.r0 * c("LFZO") * c("LSGAL")
-        return sx, sy, "PTX/PTY (MF 5.2 form)"
+        if self.is_52:
+            return sx, sy, "PTX/PTY (MF 5.2 form)"
+        # MF 6.x files keep the relaxation-length coefficients of the non-Swift transient.
+        return sx, sy, "PTX/PTY (MF 5.2 form: the file has no [STRUCTURAL] for K / c)"
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
