@@ -85,3 +85,23 @@ def test_unknown_direction_is_an_argparse_error(capsys):
         cli.main(["stiffness", "--direction", "sideways"])
     assert e.value.code == 2
     assert "invalid choice" in capsys.readouterr().err
+
+
+def test_plate_takes_the_tyre_file_s_tread(tmp_path, capsys):
+    """A tyre file's [tread] is the plate's (it was the rig's default whatever the file)."""
+    import dataclasses
+
+    from tyremjc.model.config import TreadParams
+    from tyremjc.params import TyreParams
+    from tyremjc.sim.stiffness import plate_stiffness
+
+    soft = dataclasses.replace(TreadParams(), brush_lateral_stiffness=5e6)
+    path = tmp_path / "soft.json"
+    path.write_text(json.dumps({"tread": {"brush_lateral_stiffness": 5e6}}))
+    argv = ["stiffness", "--direction", "lateral", "--contact", "plate", "--dims", "3"]
+    assert cli.main([*argv, "--params", str(path), "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)["stiffness"]
+    want = plate_stiffness(TyreParams(), "lateral", load=3000.0, dims=3, tread=soft).stiffness
+    default = plate_stiffness(TyreParams(), "lateral", load=3000.0, dims=3).stiffness
+    assert got == pytest.approx(want, rel=1e-12)
+    assert got < 0.95 * default  # the softer bristles in series with the carcass

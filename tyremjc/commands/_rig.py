@@ -22,6 +22,7 @@ from tyremjc.commands import params_from_args
 from tyremjc.commands import pretension_from_args
 from tyremjc.commands import sidewall_from_args
 from tyremjc.commands import tyre_file_from_args
+from tyremjc.model.config import TreadParams
 from tyremjc.model.config import TyreModelConfig
 from tyremjc.model.scene import Drum
 from tyremjc.model.scene import Floor
@@ -41,6 +42,7 @@ __all__ = [
     "check_rig",
     "options_from_args",
     "params_from_rig_args",
+    "tread_from_args",
     "tyre_from_args",
     "write_atomic",
     "write_columns",
@@ -132,11 +134,16 @@ def add_tyre_arguments(p: argparse.ArgumentParser) -> None:
     )
 
 
+def tread_from_args(args: argparse.Namespace, base: TreadParams) -> TreadParams:
+    """``base`` with a ``--params`` tyre file's ``[tread]`` (or a flat file's tread table)."""
+    if getattr(args, "params", None):
+        return tyre_file.load_tread(args.params, base=base)
+    return base
+
+
 def tyre_from_args(args: argparse.Namespace, **changes: object) -> TyreModelConfig:
     """:data:`~tyremjc.sim.rolling.ROLL_TYRE` with the options of :func:`add_tyre_arguments`."""
-    tread = ROLL_TYRE.tread
-    if getattr(args, "params", None):  # a tyre file's [tread], or a flat file's tread table
-        tread = tyre_file.load_tread(args.params, base=tread)
+    tread = tread_from_args(args, ROLL_TYRE.tread)
     damping, sidewall_damping = carcass_damping_from_args(args)
     return ROLL_TYRE.replace(
         tread=tread,

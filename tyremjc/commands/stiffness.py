@@ -138,7 +138,11 @@ def run(args: argparse.Namespace) -> int:
     if args.contact == "point":
         result = stiffness.point_stiffness(params, args.direction, **common)
     else:
-        result = stiffness.plate_stiffness(params, args.direction, load=load, **common)
+        from tyremjc.commands._rig import tread_from_args
+        from tyremjc.sim.roll_options import ROLL_TYRE
+
+        tread = tread_from_args(args, ROLL_TYRE.tread)
+        result = stiffness.plate_stiffness(params, args.direction, load=load, tread=tread, **common)
     record = result.to_record()
     if args.json:
         print_json(record)

@@ -53,6 +53,7 @@ from tyremjc import _naming as names
 from tyremjc._checks import check_positive
 from tyremjc.analysis import modal3d
 from tyremjc.model.config import RimMount
+from tyremjc.model.config import TreadParams
 from tyremjc.model.config import TyreModelConfig
 from tyremjc.model.scene import Floor
 from tyremjc.model.scene import Scene
@@ -288,8 +289,11 @@ def plate_lateral_stiffness(
     m: int,
     pretension: str = "string",
     sidewall: SidewallGeometry | None = None,
+    tread: TreadParams | None = None,
 ) -> StiffnessResult:
     """The cornering rig's plate moved sideways (lateral, N/m) or turned about z (yaw, N m/rad).
+
+    ``tread``: the brush tread (None: the rolling rig's, a tyre file's ``[tread]`` else).
 
     ``yaw``'s reference: the bristles over the touching length in series with the ring's
     lateral Green's function (:func:`tyremjc.theory.brush.plate_yaw_stiffness`); with
@@ -305,7 +309,9 @@ def plate_lateral_stiffness(
     from tyremjc.sim.tread3d import row_offsets
     from tyremjc.theory import brush
 
-    tyre = ROLL_TYRE.replace(m=m, dims=3, pretension=pretension, sidewall=sidewall)
+    tyre = ROLL_TYRE.replace(
+        m=m, dims=3, pretension=pretension, sidewall=sidewall, tread=tread or ROLL_TYRE.tread
+    )
     rig = RollOptions(tyre=tyre, load=load)
     ref = what = None
     if direction == "lateral":
@@ -550,6 +556,7 @@ def plate_stiffness(
     dims: int = 2,
     pretension: str = "string",
     sidewall: SidewallGeometry | None = None,
+    tread: TreadParams | None = None,
 ) -> StiffnessResult:
     """The plate test of one direction (the module docstring).
 
@@ -562,6 +569,7 @@ def plate_stiffness(
         dims: 2 or 3 [-].
         pretension: The belt's pretension.
         sidewall: The string sidewall of ``equilibrium`` (None: the paper's).
+        tread: The brush tread (None: the rolling rig's); a tyre file's ``[tread]``.
 
     Returns:
         The slope; ``longitudinal`` with the carcass-and-bristles series reference.
@@ -571,8 +579,9 @@ def plate_stiffness(
     check_positive("load", load)
     if direction in OUT_OF_PLANE:
         return plate_lateral_stiffness(
-            params, direction, load=load, m=m, pretension=pretension, sidewall=sidewall
-        )
+            params, direction, load=load, m=m, pretension=pretension, sidewall=sidewall,
+            tread=tread,
+        )  # fmt: skip
     common = {
         "direction": direction,
         "contact": "plate",
@@ -580,8 +589,11 @@ def plate_stiffness(
         "m": m,
         "dims": dims,
     }
+    tread = tread or ROLL_TYRE.tread
     if direction == "vertical":
-        tyre = ROLL_TYRE.replace(m=m, dims=dims, pretension=pretension, sidewall=sidewall)
+        tyre = ROLL_TYRE.replace(
+            m=m, dims=dims, pretension=pretension, sidewall=sidewall, tread=tread
+        )
         brush, deflection = plate_vertical_brush(params, load=load, tyre=tyre)
         static = STATIC_TYRE.replace(m=m, dims=dims, pretension=pretension, sidewall=sidewall)
         loads = (0.9 * load, load, 1.1 * load)
@@ -599,7 +611,7 @@ def plate_stiffness(
                 "mujoco_contact_formulation": str(static.formulation),
             },
         )
-    tyre = ROLL_TYRE.replace(m=m, dims=dims, pretension=pretension, sidewall=sidewall)
+    tyre = ROLL_TYRE.replace(m=m, dims=dims, pretension=pretension, sidewall=sidewall, tread=tread)
     plate = plate_longitudinal(params, load=load, tyre=tyre)
     ref = series_longitudinal_stiffness(
         params,
