@@ -15,7 +15,8 @@ from tyremjc.model.tyre import build_spec
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 MODELS = ROOT / "models"
-FOLDERS = sorted(p for p in MODELS.iterdir() if p.is_dir() and p.name != "common")
+# common: shared assets; tyres: tyre files (models/tyres/README.md), not MJCF folders.
+FOLDERS = sorted(p for p in MODELS.iterdir() if p.is_dir() and p.name not in ("common", "tyres"))
 
 
 def test_expected_models_are_committed():
