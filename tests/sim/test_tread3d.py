@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from tyremjc import _naming as names
 from tyremjc.model.config import TreadParams
 from tyremjc.model.scene import Drum
 from tyremjc.model.scene import Scene
@@ -185,3 +186,57 @@ def test_a_slow_turn_about_a_far_axis_is_the_uniform_lateral_speed():
     large = np.abs(results[1e-3] - results[0.0]).max()
     assert small < 4.5e-2
     assert 9 < large / small < 11
+
+
+def test_the_rows_sit_on_mujoco_s_twisted_sections_and_the_iso_cambered_road():
+    # The twist and camber signs against an independent computation (issue 26/31: the
+    # camber thrust's sign). The section's width direction is MuJoCo's: the twist body's
+    # frame turned by the hinge (its rest-frame y axis, mapped by xmat, averaged over the
+    # element's two nodes); the road's normal in the wheel frame is ISO's: the wheel
+    # rotated by +gamma about x (top to -y) sees the world's z as R_x(gamma)^T z. At rest
+    # (qvel = 0) a row's normal force is k_r share depth, depth = tread depth - g . p, so
+    # the rows at +-eta of a sample differ by -k_r share 2 eta (b . g). Measured: 3.8e-3
+    # relative over 18 samples at twist 5 mrad, gamma -0.25 deg (the tread turns the section
+    # about its deformed chord, MuJoCo about the rim's -e_theta: 7.1e-3 with the twist
+    # alone, 1.7e-14 with the camber alone); a wrong sign of the twist or of the road's
+    # tilt in the tread is off by about 1.
+    o, r = _rolled(3)
+    tyre = o.tyre
+    model, m, s = r.model, tyre.m, tyre.tread.brush_samples
+    data = mujoco.MjData(model)
+    data.qpos[:] = r.final_qpos
+    twist, gamma = 0.005, math.radians(-0.25)
+    bodies = []
+    for i in range(m):
+        j = model.joint(names.node_joint_name(i, "twist"))
+        data.qpos[model.joint(names.node_joint_name(i, "lateral")).qposadr[0]] = 0.0
+        data.qpos[j.qposadr[0]] = 0.0
+        bodies.append(model.jnt_bodyid[j.id])
+    mujoco.mj_kinematics(model, data)
+    local = [data.xmat[b].reshape(3, 3).T @ np.array([0.0, 1.0, 0.0]) for b in bodies]
+    for i in range(m):
+        data.qpos[model.joint(names.node_joint_name(i, "twist")).qposadr[0]] = twist
+    mujoco.mj_kinematics(model, data)
+    width = np.array([data.xmat[b].reshape(3, 3) @ v for b, v in zip(bodies, local, strict=True)])
+    points = np.array([data.xpos[b] for b in bodies])
+    c, sn = math.cos(gamma), math.sin(gamma)
+    road_normal = np.array([[1, 0, 0], [0, c, -sn], [0, sn, c]]).T @ np.array([0.0, 0.0, 1.0])
+    tread = BrushTread3D(model, r.params, m, 3, tyre.tread, None, camber=gamma)
+    tread.forces(model, data, model.opt.timestep)
+    eta = tread.eta
+    assert eta.size == 3 and eta[1] == 0.0
+    fn = tread.state.normal_force.reshape(m, s, 3)
+    touching = tread.state.in_contact.reshape(m, s, 3).all(axis=2)
+    checked = []
+    for e in range(m):
+        if not touching[e].any():
+            continue
+        k = (e + 1) % m
+        b = width[e] + width[k]
+        b /= np.linalg.norm(b)
+        share = np.linalg.norm(points[k] - points[e]) / (s * 3)
+        expected = -tyre.tread.brush_radial_stiffness * share * 2 * eta[2] * (b @ road_normal)
+        for q in np.flatnonzero(touching[e]):
+            checked.append((fn[e, q, 2] - fn[e, q, 0]) / expected - 1.0)
+    assert len(checked) >= 10
+    assert max(abs(x) for x in checked) < 1e-2
