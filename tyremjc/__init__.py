@@ -49,6 +49,10 @@ _LAZY_NAMES = {
     "modal_analysis": "tyremjc.analysis.modal",
     "DropOptions": "tyremjc.sim.drop",
     "drop_test": "tyremjc.sim.drop",
+    "attach": "tyremjc.sim.flex_tyre",
+    "FlexibleTyre": "tyremjc.sim.flex_tyre",
+    "HubMotion": "tyremjc.sim.flex_tyre",
+    "FlexibleTyres": "tyremjc.sim.vehicle_tyres",
 }
 # The modules of the flat layout before 0.2, by their old names (``from tyremjc import modal``).
 _MOVED_MODULES = {
