@@ -53,7 +53,11 @@ def test_straight_json_and_out(tmp_path):
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["--manoeuvre", "cleat"], "not available yet"),
+        (["--manoeuvre", "cleat"], "needs --tyres flexible"),
+        (
+            ["--tyres", "flexible", "--manoeuvre", "cleat", "--cleat-height-mm", "80"],
+            "--cleat-height-mm",
+        ),
         (["--manoeuvre", "slalom"], "--manoeuvre must be one of"),
         (["--video", "x.txt"], "--video"),
         (["--speed-kmh", "5"], "--speed-kmh must be in [20, 160]"),
@@ -61,6 +65,9 @@ def test_straight_json_and_out(tmp_path):
         (["--steer-deg", "30"], "--steer-deg must be in [-6, 6]"),
         (["--manoeuvre", "circle", "--steer-deg", "0"], "nonzero"),
         (["--front-cornering-stiffness", "-1"], "--front-cornering-stiffness"),
+        (["--tyres", "solid"], "--tyres must be one of ['point', 'flexible']"),
+        (["--tyres", "flexible", "--workers", "0"], "--workers must be in [1, 4]"),
+        (["--tyres", "flexible", "--params", "/nonexistent.toml"], "nonexistent"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line(argv, message):

@@ -1,10 +1,17 @@
-"""Manoeuvres of the car (:mod:`tyremjc.model.vehicle`) on point-contact brush tyres.
+"""Manoeuvres of the car (:mod:`tyremjc.model.vehicle`) on point-contact or flexible tyres.
+
+The tyres: point-contact brush tyres (:mod:`tyremjc.sim.point_tyre`), or four flexible
+tyres co-simulated with the car (``CarOptions.tyres = "flexible"``,
+:mod:`tyremjc.sim.vehicle_tyres`: each its own MuJoCo model, settled first under its
+static load, the car built to stand on them).
 
 Straight running, step steer, sine steer, steady circle and braking at a held speed: a PI
 speed controller sets the driven axle's drive torque (split equally between its wheels,
 an open differential's torque split), both front wheels take the same road-wheel steer
 angle (parallel steer: the single-track model's one delta), and the brake manoeuvre
-applies brake torques (front share 65 %) with the drive off. Measured at the chassis
+applies brake torques (front share 65 %) with the drive off; the cleat manoeuvre
+(flexible tyres) runs straight over a cleat across the road (:mod:`tyremjc.sim.vehicle_cleat`).
+Measured at the chassis
 frame's origin (the whole car's centre of gravity at rest), in vehicle axes (ISO 8855,
 the chassis's heading): yaw rate, lateral acceleration (the tyre forces' sum over the
 mass: Newton, no differencing), sideslip, the four tyre loads; steady values are means
@@ -22,18 +29,31 @@ import mujoco
 import numpy as np
 
 from tyremjc._checks import check_positive
+from tyremjc.model.config import TyreModelConfig
 from tyremjc.model.vehicle import CORNERS
 from tyremjc.model.vehicle import VehicleModelConfig
 from tyremjc.model.vehicle import corner_geometry
 from tyremjc.model.vehicle import vehicle_model
+from tyremjc.params import TyreParams
+from tyremjc.sim import vehicle_cleat
 from tyremjc.sim.point_tyre import PointTyreParams
 from tyremjc.sim.point_tyre import PointTyres
 from tyremjc.theory.single_track import SingleTrack
 from tyremjc.theory.vehicle_params import VehicleParams
 
-__all__ = ["MANOEUVRES", "CarFrames", "CarOptions", "run_manoeuvre", "simulate"]
+__all__ = [
+    "MANOEUVRES",
+    "TYRES",
+    "car_timestep",
+    "manoeuvre_duration",
+    "CarFrames",
+    "CarOptions",
+    "run_manoeuvre",
+    "simulate",
+]
 
-MANOEUVRES = ("straight", "step-steer", "sine-steer", "circle", "brake")
+MANOEUVRES = ("straight", "step-steer", "sine-steer", "circle", "brake", "cleat")
+TYRES = ("point", "flexible")
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -50,6 +70,13 @@ class CarOptions:
         speed_integral_gain: Its integral gain [1/s^2].
         brake_deceleration: The brake manoeuvre's demanded deceleration [m/s^2].
         brake_front_share: Front share of the brake torque [-], in (0, 1).
+        tyres: ``point`` (the point-contact brush tyres ``front_tyre``, ``rear_tyre``) or
+            ``flexible`` (four flexible 3-D tyres, :mod:`tyremjc.sim.vehicle_tyres`, of
+            ``tyre_params`` and ``tyre_model``; ``front_tyre`` and ``rear_tyre`` then only
+            carry the cornering stiffnesses the single-track reference uses).
+        tyre_params: The flexible tyres' parameters (Table 1 if None).
+        tyre_model: The flexible tyres' model (the cornering rig's if None).
+        workers: Threads the flexible tyres run in (1: in turn).
     """
 
     vehicle: VehicleParams = dataclasses.field(default_factory=VehicleParams)
@@ -65,9 +92,15 @@ class CarOptions:
     speed_integral_gain: float = 1.0
     brake_deceleration: float = 4.0
     brake_front_share: float = 0.65
+    tyres: str = "point"
+    tyre_params: TyreParams | None = None
+    tyre_model: TyreModelConfig | None = None
+    workers: int = 1
 
     def __post_init__(self) -> None:
         """Validates the controller fields; each error names its field and range."""
+        if self.tyres not in TYRES:
+            raise ValueError(f"tyres must be one of {TYRES}, got {self.tyres!r}.")
         if self.drive not in ("rear", "front"):
             raise ValueError(f"drive must be 'rear' or 'front', got {self.drive!r}.")
         for name in ("speed_gain", "speed_integral_gain", "brake_deceleration"):
@@ -95,6 +128,86 @@ def _start(model, data, options: CarOptions, speed: float) -> None:
     mujoco.mj_forward(model, data)
 
 
+def _build(options: CarOptions, speed: float, roads: dict | None = None):
+    """The car's model and its tyres (flexible ones settled under the static loads).
+
+    ``roads``: each corner's road (a :class:`~tyremjc.model.scene.Scene` in its tyre's road
+    coordinate, 0 where the run begins), flexible tyres only; None: the flat road.
+    """
+    wheels = [f"{c}_wheel" for c in CORNERS]
+    if options.tyres == "point":
+        model = vehicle_model(options.vehicle, options.model)
+        params = [options.front_tyre if c[0] == "f" else options.rear_tyre for c in CORNERS]
+        return model, PointTyres(model, wheels, params), None
+    from tyremjc.sim.flex_tyre import FlexibleTyre
+    from tyremjc.sim.vehicle_tyres import FlexibleTyres
+
+    roads = roads or {}
+    built = [
+        FlexibleTyre(options.tyre_params, options.tyre_model, road=roads.get(c)) for c in CORNERS
+    ]
+    loads = [corner_geometry(options.vehicle, options.model)[c]["tyre_load"] for c in CORNERS]
+    settled = [t.settle(f, speed) for t, f in zip(built, loads, strict=True)]
+    vehicle, config = _flexible_car(options, built[0], loads, settled)
+    model = vehicle_model(vehicle, config)
+    tyres = FlexibleTyres(model, wheels, built=built, workers=options.workers)
+    return model, tyres, settled
+
+
+def car_timestep(step: float, tyre_step: float) -> float:
+    """The car's step on co-simulated tyres: ``step`` rounded to a whole number of them.
+
+    Args:
+        step: The car's own step [s].
+        tyre_step: The tyres' step [s]; the result is at least one of them.
+    """
+    return max(1, round(step / tyre_step)) * tyre_step
+
+
+def _flexible_car(options: CarOptions, tyre, loads: list, settled: list):
+    """The car whose ``qpos0`` stands on the settled tyres: (VehicleParams, model config).
+
+    The car places each wheel centre at R_0 - F / k_t (:func:`corner_geometry`); the two
+    axles' settled heights H at their loads F fix R_0 and k_t (the secant of the tyre's
+    load-deflection curve through them), so that the springs' preloads, the chassis and the
+    wheels start in equilibrium. The wheel body takes the tyre model's mass and rigid spin
+    inertia (the host carries the belt as if rigid: :mod:`tyremjc.sim.flex_tyre`); the car
+    steps a whole number of the tyres' steps.
+    """
+    front = [0.5 * (loads[0] + loads[1]), 0.5 * (settled[0]["height"] + settled[1]["height"])]
+    rear = [0.5 * (loads[2] + loads[3]), 0.5 * (settled[2]["height"] + settled[3]["height"])]
+    k_t = options.vehicle.tyre_vertical_stiffness
+    if abs(front[0] - rear[0]) > 1.0 and rear[1] > front[1]:
+        k_t = (front[0] - rear[0]) / (rear[1] - front[1])
+    radius = 0.5 * (front[1] + front[0] / k_t + rear[1] + rear[0] / k_t)
+    dt = tyre.dt
+    config = dataclasses.replace(
+        options.model,
+        timestep=car_timestep(options.model.timestep, dt),
+        wheel_radius=radius,
+        wheel_mass=tyre.mass,
+        wheel_spin_inertia=tyre.spin_inertia,
+    )
+    return dataclasses.replace(options.vehicle, tyre_vertical_stiffness=k_t), config
+
+
+def _start_on(model, data, options: CarOptions, speed: float, settled) -> None:
+    """:func:`_start`, then each wheel at its settled tyre's spin and loaded height.
+
+    :func:`_flexible_car`'s geometry already puts the wheels there (the slides move by
+    rounding only); the spins are the settled ones.
+    """
+    _start(model, data, options, speed)
+    if settled is None:
+        return
+    for c, state in zip(CORNERS, settled, strict=True):
+        slide = model.joint(f"{c}_suspension")
+        wheel = model.body(f"{c}_wheel").id
+        data.qpos[slide.qposadr[0]] += state["height"] - data.xpos[wheel][2]
+        data.qvel[model.joint(f"{c}_spin").dofadr[0]] = state["spin"]
+    mujoco.mj_forward(model, data)
+
+
 def _vehicle_frame(data) -> tuple[np.ndarray, np.ndarray, float]:
     """Heading and lateral unit vectors of the chassis (horizontal) and its yaw rate."""
     x = data.xmat[1].reshape(3, 3)[:, 0]
@@ -113,6 +226,7 @@ def simulate(
     brake_from: float | None = None,
     stop_speed: float = 0.0,
     record_every: int = 0,
+    roads: dict | None = None,
 ) -> dict[str, np.ndarray | float]:
     """Runs the car; returns its time series and the wall time.
 
@@ -124,69 +238,89 @@ def simulate(
         brake_from: Time the brakes come on and the drive goes off [s] (None: never).
         stop_speed: With braking, stop once the speed falls below this [m/s].
         record_every: Keep the state every this many steps for a video (0: none).
+        roads: Each corner's road under its flexible tyre (``{"fl": Scene, ...}``, the
+            tyre's road coordinate: 0 where the run begins, along the heading), e.g. a
+            cleat; None: the flat road.
 
     Returns:
         ``t``, ``steer``, ``speed``, ``yaw_rate``, ``lateral_acceleration``,
         ``longitudinal_acceleration``, ``sideslip`` (each (n,)), ``loads`` (n, 4),
         ``power_in``, ``power_slide``, ``power_storage`` (n,) summed over the tyres,
+        ``pitch`` (ISO: nose down positive) [rad], ``vertical_acceleration`` (the whole
+        car's, from the tyre forces) [m/s^2], ``fx`` (n, 4) [N],
         ``wall_s``; with ``record_every``, ``frames``: :class:`CarFrames`.
     """
-    model = vehicle_model(options.vehicle, options.model)
+    if roads is not None and options.tyres != "flexible":
+        raise ValueError("roads need the flexible tyres (options.tyres = 'flexible').")
+    model, tyres, settled = _build(options, speed, roads)
     data = mujoco.MjData(model)
-    wheels = [f"{c}_wheel" for c in CORNERS]
-    params = [options.front_tyre if c[0] == "f" else options.rear_tyre for c in CORNERS]
-    tyres = PointTyres(model, wheels, params)
-    _start(model, data, options, speed)
+    _start_on(model, data, options, speed, settled)
     dt = model.opt.timestep
     n = int(round(duration / dt))
     steer_act = [model.actuator(f"{c}_steer_servo").id for c in ("fl", "fr")]
     torque_act = [model.actuator(f"{c}_wheel_torque").id for c in CORNERS]
-    m = options.vehicle.mass
     keys = ("t", "steer", "speed", "yaw_rate", "lateral_acceleration",
             "longitudinal_acceleration", "sideslip", "power_in", "power_slide",
-            "power_storage", "roll", "cg_height", "cg_shift", "spin_momentum")  # fmt: skip
+            "power_storage", "roll", "cg_height", "cg_shift", "spin_momentum", "pitch",
+            "vertical_acceleration")  # fmt: skip
     out = {k: np.zeros(n) for k in keys}
     out["loads"] = np.zeros((n, 4))
+    out["fx"] = np.zeros((n, 4))
     spin = [model.jnt_dofadr[model.joint(f"{c}_spin").id] for c in CORNERS]
+    spin_inertia = float(model.body_inertia[model.body("fl_wheel").id][1])
     integral = 0.0
     frames = _Recorder(record_every)
     wall = time.perf_counter()
-    for k in range(n):
-        t = data.time
-        heading, lateral, yaw_rate = _vehicle_frame(data)
-        v = data.qvel[:3]
-        u = float(v @ heading)
-        delta = steer(t)
-        data.ctrl[steer_act] = delta
-        braking = brake_from is not None and t >= brake_from
-        if not braking:
-            integral += (speed - u) * dt
-        torques = _torques(options, braking, speed - u, integral)
-        data.ctrl[torque_act] = torques
-        tyres.step(model, data)
-        force = data.xfrc_applied[[tyres.ids]][0, :, :3].sum(axis=0)
-        out["t"][k], out["steer"][k], out["speed"][k] = t, delta, u
-        out["yaw_rate"][k] = yaw_rate
-        out["lateral_acceleration"][k] = float(force @ lateral) / m
-        out["longitudinal_acceleration"][k] = float(force @ heading) / m
-        out["sideslip"][k] = math.atan2(float(v @ lateral), u)
-        out["loads"][k] = tyres.fz
-        out["roll"][k] = -math.asin(float(data.xmat[1].reshape(3, 3)[:, 2] @ lateral))
-        cg = data.subtree_com[1]  # the whole car's centre of gravity (chassis is the root)
-        out["cg_height"][k] = cg[2]
-        out["spin_momentum"][k] = options.model.wheel_spin_inertia * data.qvel[spin].sum()
-        out["cg_shift"][k] = float((cg - data.xpos[tyres.ids].mean(axis=0)) @ lateral)
-        out["power_in"][k] = tyres.power_in.sum()
-        out["power_slide"][k] = tyres.power_slide.sum()
-        out["power_storage"][k] = tyres.power_storage.sum() + tyres.power_vertical_damping.sum()
-        frames.add(k, data, tyres)
-        if brake_from is not None and t >= brake_from and u < stop_speed:
-            out = {key: val[: k + 1] for key, val in out.items()}
-            break
+    try:
+        for k in range(n):
+            t = data.time
+            heading, lateral, yaw_rate = _vehicle_frame(data)
+            v = data.qvel[:3]
+            u = float(v @ heading)
+            delta = steer(t)
+            data.ctrl[steer_act] = delta
+            braking = brake_from is not None and t >= brake_from
+            if not braking:
+                integral += (speed - u) * dt
+            torques = _torques(options, braking, speed - u, integral)
+            data.ctrl[torque_act] = torques
+            tyres.step(model, data)
+            out["t"][k], out["steer"][k], out["speed"][k] = t, delta, u
+            out["yaw_rate"][k] = yaw_rate
+            out["sideslip"][k] = math.atan2(float(v @ lateral), u)
+            out["spin_momentum"][k] = spin_inertia * data.qvel[spin].sum()
+            _record(out, k, data, tyres, options.vehicle, (heading, lateral))
+            frames.add(k, data, tyres)
+            if brake_from is not None and t >= brake_from and u < stop_speed:
+                out = {key: val[: k + 1] for key, val in out.items()}
+                break
+    finally:  # the tyres' threads, if any
+        if hasattr(tyres, "close"):
+            tyres.close()
     out["wall_s"] = time.perf_counter() - wall
     if record_every:
         out["frames"] = frames.result()
     return out
+
+
+def _record(out: dict, k: int, data, tyres, vehicle: VehicleParams, axes: tuple) -> None:
+    """Row ``k`` of the tyre forces' series (after the step's tyre forces are set)."""
+    heading, lateral = axes
+    m = vehicle.mass
+    force = data.xfrc_applied[[tyres.ids]][0, :, :3].sum(axis=0)
+    out["lateral_acceleration"][k] = float(force @ lateral) / m
+    out["longitudinal_acceleration"][k] = float(force @ heading) / m
+    out["vertical_acceleration"][k] = float(force[2]) / m - vehicle.gravity
+    out["loads"][k], out["fx"][k] = tyres.fz, tyres.fx
+    frame = data.xmat[1].reshape(3, 3)
+    out["pitch"][k] = -math.asin(float(frame[2, 0]))
+    out["roll"][k] = -math.asin(float(frame[:, 2] @ lateral))
+    cg = data.subtree_com[1]  # the whole car's centre of gravity (chassis is the root)
+    out["cg_height"][k] = cg[2]
+    out["cg_shift"][k] = float((cg - data.xpos[tyres.ids].mean(axis=0)) @ lateral)
+    out["power_in"][k] = tyres.power_in.sum()
+    out["power_slide"][k] = tyres.power_slide.sum()
+    out["power_storage"][k] = tyres.power_storage.sum() + tyres.power_vertical_damping.sum()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -260,7 +394,21 @@ def _steer_fn(manoeuvre: str, delta: float, frequency: float) -> Callable[[float
     return lambda t: 0.0
 
 
-_DURATIONS = {"straight": 2.0, "step-steer": 4.0, "sine-steer": 5.0, "circle": 8.0, "brake": 6.0}
+_DURATIONS = {
+    "straight": 2.0,
+    "step-steer": 4.0,
+    "sine-steer": 5.0,
+    "circle": 8.0,
+    "brake": 6.0,
+    "cleat": 1.6,
+}  # fmt: skip (cleat: at 40 km/h; shorter faster)
+
+
+def manoeuvre_duration(manoeuvre: str) -> float:
+    """The simulated time of a manoeuvre [s] (the brake's at most: it stops at half speed)."""
+    if manoeuvre not in _DURATIONS:
+        raise ValueError(f"manoeuvre must be one of {MANOEUVRES}, got {manoeuvre!r}.")
+    return _DURATIONS[manoeuvre]
 
 
 def run_manoeuvre(
@@ -272,6 +420,7 @@ def run_manoeuvre(
     frequency: float = 0.5,
     window: float = 0.5,
     record_every: int = 0,
+    cleat_pass=None,
 ) -> dict:
     """One manoeuvre; the ``tyremjc vehicle`` result (see docs/vehicle.md for the keys).
 
@@ -284,6 +433,8 @@ def run_manoeuvre(
         window: The averaging window of the steady values [s].
         record_every: Keep the state every this many steps (``frames``, a
             :class:`CarFrames`, for :mod:`tyremjc.viz.vehicle_video`; 0: none).
+        cleat_pass: The ``cleat`` manoeuvre's cleat and run
+            (:class:`tyremjc.sim.vehicle_cleat.CleatPass`; its default if None).
 
     Returns:
         The result dictionary (numbers; ``series`` holds the time series as lists; with
@@ -292,15 +443,7 @@ def run_manoeuvre(
     if manoeuvre not in MANOEUVRES:
         raise ValueError(f"manoeuvre must be one of {MANOEUVRES}, got {manoeuvre!r}.")
     options = options or CarOptions()
-    series = simulate(
-        options,
-        speed,
-        _DURATIONS[manoeuvre],
-        _steer_fn(manoeuvre, steer, frequency),
-        brake_from=0.5 if manoeuvre == "brake" else None,
-        stop_speed=0.5 * speed,
-        record_every=record_every,
-    )
+    series, cleat = _series(manoeuvre, options, speed, steer, frequency, record_every, cleat_pass)
     frames = series.pop("frames", None)
     reference = options.single_track()
     vehicle = options.vehicle
@@ -325,6 +468,29 @@ def run_manoeuvre(
         "understeer_gradient_deg_per_g": None,
         "real_time_factor": float(series["t"][-1] / series["wall_s"]),
     }
+    _manoeuvre_keys(result, manoeuvre, steer, values, vehicle)
+    if cleat is not None:  # the in-plane tyre: no cornering, no single-track reference
+        result["cleat"] = cleat
+    result["single_track"] = _reference(reference, manoeuvre, speed, frequency)
+    result["vehicle"] = _vehicle_keys(options, speed)
+    result["tyre"] = "point-brush" if options.tyres == "point" else "flexible-3d"
+    if cleat is not None:
+        result["tyre"], result["single_track"] = "flexible-2d", None
+        for key in ("front_cornering_stiffness_n_per_rad", "rear_cornering_stiffness_n_per_rad"):
+            result["vehicle"][key] = None
+    names = ("t", "steer", "speed", "yaw_rate", "lateral_acceleration", "sideslip")
+    result["series"] = {k: np.asarray(series[k]).tolist() for k in names}
+    if cleat is not None:
+        result["series"]["loads"] = np.asarray(series["loads"]).tolist()
+    if frames is not None:
+        result["frames"] = frames
+    return result
+
+
+def _manoeuvre_keys(
+    result: dict, manoeuvre: str, steer: float, values: dict, vehicle: VehicleParams
+) -> None:
+    """Adds the gain, the circle's understeer and load transfer, the brake's deceleration."""
     if manoeuvre in ("step-steer", "sine-steer", "circle") and steer != 0.0:
         result["yaw_rate_gain"] = result["yaw_rate_rad_s"] / abs(steer)
         if manoeuvre != "sine-steer":
@@ -335,20 +501,30 @@ def run_manoeuvre(
         u = result["speed_mps"]
         k_us = (steer - vehicle.wheelbase * r / u) / a_y  # delta = L/R + K_us a_y, R = u/r
         result["understeer_gradient_deg_per_g"] = math.degrees(k_us) * vehicle.gravity
-    if manoeuvre == "circle":
         result["load_transfer"] = _load_transfer(vehicle, values)
     if manoeuvre == "brake":
         result["deceleration_m_s2"] = -float(values["longitudinal_acceleration"])
-    result["single_track"] = _reference(reference, manoeuvre, speed, frequency)
-    result["vehicle"] = _vehicle_keys(options, speed)
-    result["tyre"] = "point-brush"
-    result["series"] = {
-        k: np.asarray(series[k]).tolist()
-        for k in ("t", "steer", "speed", "yaw_rate", "lateral_acceleration", "sideslip")
-    }
-    if frames is not None:
-        result["frames"] = frames
-    return result
+
+
+def _series(manoeuvre, options, speed, steer, frequency, record_every, cleat_pass):
+    """The manoeuvre's run: (its series, the ``cleat`` keys or None)."""
+    if manoeuvre != "cleat":
+        series = simulate(
+            options, speed, _DURATIONS[manoeuvre], _steer_fn(manoeuvre, steer, frequency),
+            brake_from=0.5 if manoeuvre == "brake" else None, stop_speed=0.5 * speed,
+            record_every=record_every,
+        )  # fmt: skip
+        return series, None
+    if options.tyres != "flexible":  # on the flexible tyres, over a cleat across the road
+        raise ValueError("the cleat manoeuvre needs the flexible tyres (tyres='flexible').")
+    run = cleat_pass or vehicle_cleat.CleatPass()
+    geometry = corner_geometry(options.vehicle, options.model)
+    x_cleat, length = vehicle_cleat.duration(geometry, run, speed)
+    series = simulate(
+        options, speed, length, lambda t: 0.0, record_every=record_every,
+        roads=vehicle_cleat.roads_for(geometry, run.cleat, x_cleat),
+    )  # fmt: skip
+    return series, vehicle_cleat.cleat_keys(series, geometry, run, speed)
 
 
 def _vehicle_keys(options: CarOptions, speed: float) -> dict[str, object]:
