@@ -124,6 +124,25 @@ def test_relaxation_length_against_the_plate_stiffness(curve):
     assert step.fy_steady < 0
 
 
+def test_the_plate_is_at_rest_whatever_the_tyre_s_dampers():
+    # The shipped 205/60R15 carries calibrate --rig's low dampers (sidewall 323 N s/m^2),
+    # with which its loaded vertical mode rings for about a second; the plate tests use the
+    # rig's dampers (roll_options.plate_tyre), so the plate's F_z is the commanded load while
+    # it moves. Measured: 3999.39 N, RMS 6.36 N; with the file's dampers (before plate_tyre)
+    # 3958.5 N, RMS 511 N, and C_Fy 191.4 against 195.8 kN/m.
+    import pathlib
+
+    from tyremjc.sim.tyre_file import load_tyre_file
+
+    path = pathlib.Path(__file__).parents[2] / "models" / "tyres" / "externdata_205_60R15.toml"
+    tyre = load_tyre_file(path)
+    assert tyre.rubber.sidewall_damping < 0.2 * rolling.ROLL_TYRE.sidewall_damping
+    options = tyre.roll_options(speed=16.7, load=4000.0).with_tyre(m=64, dims=3)
+    plate = cornering.plate_lateral_stiffness(tyre.model_params(), options)
+    assert plate["fz_n"] == pytest.approx(4000.0, abs=2.0)
+    assert plate["fz_rms_n"] < 20.0
+
+
 def _yaw_plate(params: TyreParams, **kw) -> tuple[dict, float]:
     """The yaw plate on the brush model's tread, and the bristles' closed form beside it."""
     from tyremjc.sim.tread3d import row_offsets

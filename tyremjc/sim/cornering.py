@@ -38,6 +38,7 @@ import numpy as np
 from tyremjc import _naming as names
 from tyremjc.params import TyreParams
 from tyremjc.sim import tread3d_kernel as kernel
+from tyremjc.sim.roll_options import plate_tyre
 from tyremjc.sim.rolling import RollOptions
 from tyremjc.sim.rolling import RollResult
 from tyremjc.sim.rolling import roll
@@ -265,6 +266,9 @@ def _plate_run(
 ) -> tuple[CorneringResult, np.ndarray, np.ndarray]:
     """The standing tyre on the plate, then the plate moved (or turned) at ``rate``.
 
+    The carcass's dampers are the rolling rig's (:func:`tyremjc.sim.roll_options.plate_tyre`,
+    viscous), whatever the tyre carries: a quasi-static test, at rest after ``settle``.
+
     Returns:
         The run, the late half's mask over the recorded time, and the plate's travel
         (angle) at those rows [m, rad].
@@ -274,8 +278,9 @@ def _plate_run(
     push = travel / rate
     rig = base.replace(
         speed=1e-3, spin="free", duration=settle + push, window=0.5 * push,
-        record_interval=min(base.record_interval, push / 40),
-    ).with_tyre(dims=3)  # fmt: skip
+        record_interval=min(base.record_interval, push / 40), loss="viscous",
+        tyre=plate_tyre(base.tyre.replace(dims=3)),
+    )  # fmt: skip
     corner_options = CorneringOptions(roll=rig, step_time=settle)
 
     def moving(t: float) -> float:
@@ -313,7 +318,9 @@ def plate_lateral_stiffness(
         plate_speed: Plate speed [m/s], in (0, 0.05].
 
     Returns:
-        ``lateral_stiffness_n_per_m``, ``fz_n``, ``displacement_m``, ``fy_end_n``.
+        ``lateral_stiffness_n_per_m``, ``fz_n`` (mean over the fitted half), ``fz_rms_n``
+        (F_z's RMS deviation there: near 0 when the tyre is at rest), ``displacement_m``,
+        ``fy_end_n``.
     """
     if not 0 < displacement <= 5e-3:
         raise ValueError(f"displacement must be in (0, 5e-3] m, got {displacement!r}.")
@@ -325,6 +332,7 @@ def plate_lateral_stiffness(
     return {
         "lateral_stiffness_n_per_m": slope,
         "fz_n": float(np.mean(result.series["fz"][late])),
+        "fz_rms_n": float(np.std(result.series["fz"][late])),
         "displacement_m": displacement,
         "fy_end_n": float(fy[-1]),
     }

@@ -18,7 +18,7 @@ from tyremjc.model.config import RimMount
 from tyremjc.model.config import TyreModelConfig
 from tyremjc.sim import rubber
 
-__all__ = ["MIN_M", "ROLL_TYRE", "RigHook", "RollOptions"]
+__all__ = ["MIN_M", "ROLL_TYRE", "RigHook", "RollOptions", "plate_tyre"]
 
 #: The tyre of the rolling rig: beam+string m = 64 on a 10 kg rim, beta = 2e-6 s, sidewall
 #: damping 2000 N s/m^2 (the drop's), the ``sms`` formulation, a flat road.
@@ -28,6 +28,28 @@ ROLL_TYRE = TyreModelConfig(
     sidewall_damping=rubber.SIDEWALL_DAMPING,
     formulation="sms",
 )
+
+
+def plate_tyre(tyre: TyreModelConfig) -> TyreModelConfig:
+    """``tyre`` with the rolling rig's carcass dampers, for the quasi-static plate tests.
+
+    A plate test reads a static stiffness; the carcass's dampers only decide how soon the
+    loaded tyre is at rest. A tyre file's fitted low dampers (``calibrate --rig``,
+    docs/calibration.md) leave the loaded vertical mode ringing for about a second, past
+    the plate tests' settling time: on the shipped 205/60R15 at 4 kN the lateral plate
+    read F_z 3958 +- 511 N (mean +- RMS) during its push and C_Fy 191.4 kN/m, against
+    3999 +- 6 N and 195.8 kN/m with these dampers (194.3 kN/m at 4001 +- 46 N with the
+    file's after a 1.2 s settle).
+
+    Args:
+        tyre: The tyre model.
+
+    Returns:
+        The same tyre with ``ROLL_TYRE``'s ``damping`` and ``sidewall_damping``.
+    """
+    return tyre.replace(damping=ROLL_TYRE.damping, sidewall_damping=ROLL_TYRE.sidewall_damping)
+
+
 _SPIN_MODES = ("free", "torque", "slip")
 #: Coarsest belt the rolling rig accepts [-] (docs/rolling.md: ripple 0.34 % at 64).
 MIN_M = 64

@@ -61,6 +61,7 @@ from tyremjc.model.tyre import build_spec
 from tyremjc.params import TyreParams
 from tyremjc.sim import stepping
 from tyremjc.sim.roll_options import ROLL_TYRE
+from tyremjc.sim.roll_options import plate_tyre
 from tyremjc.sim.statics import STATIC_TYRE
 from tyremjc.sim.statics import StaticOptions
 from tyremjc.sim.statics import load_deflection
@@ -418,7 +419,8 @@ def plate_longitudinal(
         params: Tyre parameters (Table 1 if None).
         load: Vertical load the plate carries [N], > 0.
         tyre: The tyre (``ROLL_TYRE`` if None: beam+string m = 64, ``sms``); the rim mount
-            is set to ``roll``.
+            is set to ``roll`` and the carcass's dampers to the rig's
+            (:func:`tyremjc.sim.roll_options.plate_tyre`: a quasi-static test).
         amplitude: The rim's move [m], nonzero (small: the bristles must stick; negative
             moves it backwards).
         settle: Time at which the loaded tyre is taken to be at rest [s].
@@ -429,7 +431,7 @@ def plate_longitudinal(
         The slope and what it was measured with.
     """
     params = params or TyreParams()
-    tyre = (tyre or ROLL_TYRE).replace(rim=RimMount.ROLL, scene=Scene(ground=(Floor(),)))
+    tyre = plate_tyre(tyre or ROLL_TYRE).replace(rim=RimMount.ROLL, scene=Scene(ground=(Floor(),)))
     for name, value in (("load", load), ("ramp", ramp), ("hold", hold), ("settle", settle)):
         check_positive(name, value)
     if not (math.isfinite(amplitude) and amplitude != 0):
