@@ -69,18 +69,21 @@ def _run_host(
         tyres.step(model, data)
         powers = [tyres.power_in[0], tyres.power_slide[0], tyres.power_carcass[0]]
         forces = [built.iso[k] for k in ("fx", "fy", "fz", "mz", "mx")]
-        rows.append([*forces, data.qpos[1], *powers])
+        rows.append([*forces, data.qpos[1], *powers, *data.xfrc_applied[tyres.ids[0]]])
     rows = np.array(rows)[-int(round(window / model.opt.timestep)) :]
     mean = rows.mean(axis=0)
     keys = ("fx", "fy", "fz", "mz", "mx", "height", "power_in", "tread", "carcass")
-    return dict(zip(keys, mean, strict=True))
+    out = dict(zip(keys, mean[: len(keys)], strict=True))
+    out["wrench"] = mean[len(keys) :]  # what the host's wheel got: world axes, at its centre
+    return out
 
 
 def _rig(alpha: float, camber: float = 0.0) -> dict[str, float]:
     roll = RollOptions(tyre=default_tyre(), speed=SPEED, load=LOAD, duration=0.8, window=0.2)
     result = corner(None, CorneringOptions(roll=roll, slip_angle=alpha, camber=camber))
     out = {k: result.mean(k) for k in ("fx", "fy", "fz", "mz")}
-    out["mz_centre"], out["mx_centre"] = result.mean("mz_centre"), result.mean("mx_centre")
+    for k in ("mx_centre", "my_centre", "mz_centre"):  # about the wheel centre
+        out[k] = result.mean(k)
     out["power_balance"] = result.power_balance  # supplied / dissipated
     return out
 
@@ -98,6 +101,25 @@ def test_slip_angle_forces_match_the_rig(cornering):
     assert host["mz"] == pytest.approx(rig["mz"], rel=2.5e-3)
     assert host["fz"] == pytest.approx(rig["fz"], rel=1e-3)
     assert host["fx"] == pytest.approx(rig["fx"], abs=0.05)
+
+
+def test_the_host_gets_the_rig_s_wrench_in_world_axes(cornering):
+    """The wrench written to xfrc_applied: the rig's ISO force and moment (at the wheel
+    centre) turned into the world by the wheel's yaw, here in the test (the heading
+    (cos a, -sin a, 0), the axle (sin a, cos a, 0)): the coupling's frame and signs.
+    """
+    host, rig = cornering
+    a = math.radians(2.0)
+    axes = np.array([[math.cos(a), -math.sin(a), 0.0], [math.sin(a), math.cos(a), 0.0],
+                     [0.0, 0.0, 1.0]])  # fmt: skip
+    force = np.array([rig["fx"], rig["fy"], rig["fz"]]) @ axes
+    moment = np.array([rig["mx_centre"], rig["my_centre"], rig["mz_centre"]]) @ axes
+    wrench = host["wrench"]
+    # Measured: force off by (0.009, -0.20, 0.94) N of (-101.5, -1739.7, 3000.0); moment by
+    # (0.040, -0.011, 0.163) N m of (-489.3, 17.09, 7.00). The world Mz's sign flipped is
+    # 14.2 N m off, the moment left in wheel axes 17.1 N m (My).
+    np.testing.assert_allclose(wrench[:3], force, atol=3.0)
+    np.testing.assert_allclose(wrench[3:], moment, atol=0.5)
 
 
 def test_camber_matches_the_rig():

@@ -247,12 +247,33 @@ def simulate(
         ``longitudinal_acceleration``, ``sideslip`` (each (n,)), ``loads`` (n, 4),
         ``power_in``, ``power_slide``, ``power_storage`` (n,) summed over the tyres,
         ``pitch`` (ISO: nose down positive) [rad], ``vertical_acceleration`` (the whole
-        car's, from the tyre forces) [m/s^2], ``fx`` (n, 4) [N],
+        car's: the road loads over the mass, less g) [m/s^2], ``fx`` (n, 4) [N],
         ``wall_s``; with ``record_every``, ``frames``: :class:`CarFrames`.
     """
     if roads is not None and options.tyres != "flexible":
         raise ValueError("roads need the flexible tyres (options.tyres = 'flexible').")
     model, tyres, settled = _build(options, speed, roads)
+    try:
+        args = (options, speed, duration, steer, brake_from, stop_speed, record_every)
+        return _run(model, tyres, settled, *args)
+    finally:  # the tyres' threads, if any
+        if hasattr(tyres, "close"):
+            tyres.close()
+
+
+def _run(
+    model: mujoco.MjModel,
+    tyres,
+    settled: dict,
+    options: CarOptions,
+    speed: float,
+    duration: float,
+    steer: Callable[[float], float],
+    brake_from: float | None,
+    stop_speed: float,
+    record_every: int,
+) -> dict[str, np.ndarray | float]:
+    """:func:`simulate`'s loop on the built car (its arguments; the caller closes ``tyres``)."""
     data = mujoco.MjData(model)
     _start_on(model, data, options, speed, settled)
     dt = model.opt.timestep
@@ -271,32 +292,28 @@ def simulate(
     integral = 0.0
     frames = _Recorder(record_every)
     wall = time.perf_counter()
-    try:
-        for k in range(n):
-            t = data.time
-            heading, lateral, yaw_rate = _vehicle_frame(data)
-            v = data.qvel[:3]
-            u = float(v @ heading)
-            delta = steer(t)
-            data.ctrl[steer_act] = delta
-            braking = brake_from is not None and t >= brake_from
-            if not braking:
-                integral += (speed - u) * dt
-            torques = _torques(options, braking, speed - u, integral)
-            data.ctrl[torque_act] = torques
-            tyres.step(model, data)
-            out["t"][k], out["steer"][k], out["speed"][k] = t, delta, u
-            out["yaw_rate"][k] = yaw_rate
-            out["sideslip"][k] = math.atan2(float(v @ lateral), u)
-            out["spin_momentum"][k] = spin_inertia * data.qvel[spin].sum()
-            _record(out, k, data, tyres, options.vehicle, (heading, lateral))
-            frames.add(k, data, tyres)
-            if brake_from is not None and t >= brake_from and u < stop_speed:
-                out = {key: val[: k + 1] for key, val in out.items()}
-                break
-    finally:  # the tyres' threads, if any
-        if hasattr(tyres, "close"):
-            tyres.close()
+    for k in range(n):
+        t = data.time
+        heading, lateral, yaw_rate = _vehicle_frame(data)
+        v = data.qvel[:3]
+        u = float(v @ heading)
+        delta = steer(t)
+        data.ctrl[steer_act] = delta
+        braking = brake_from is not None and t >= brake_from
+        if not braking:
+            integral += (speed - u) * dt
+        torques = _torques(options, braking, speed - u, integral)
+        data.ctrl[torque_act] = torques
+        tyres.step(model, data)
+        out["t"][k], out["steer"][k], out["speed"][k] = t, delta, u
+        out["yaw_rate"][k] = yaw_rate
+        out["sideslip"][k] = math.atan2(float(v @ lateral), u)
+        out["spin_momentum"][k] = spin_inertia * data.qvel[spin].sum()
+        _record(out, k, data, tyres, options.vehicle, (heading, lateral))
+        frames.add(k, data, tyres)
+        if brake_from is not None and t >= brake_from and u < stop_speed:
+            out = {key: val[: k + 1] for key, val in out.items()}
+            break
     out["wall_s"] = time.perf_counter() - wall
     if record_every:
         out["frames"] = frames.result()
@@ -310,7 +327,9 @@ def _record(out: dict, k: int, data, tyres, vehicle: VehicleParams, axes: tuple)
     force = data.xfrc_applied[[tyres.ids]][0, :, :3].sum(axis=0)
     out["lateral_acceleration"][k] = float(force @ lateral) / m
     out["longitudinal_acceleration"][k] = float(force @ heading) / m
-    out["vertical_acceleration"][k] = float(force[2]) / m - vehicle.gravity
+    # The whole car's (the belts' motion relative to the hubs included): the road's loads
+    # over the mass, not xfrc_applied (the road's wrench less the belts' momentum rates).
+    out["vertical_acceleration"][k] = float(np.sum(tyres.fz)) / m - vehicle.gravity
     out["loads"][k], out["fx"][k] = tyres.fz, tyres.fx
     frame = data.xmat[1].reshape(3, 3)
     out["pitch"][k] = -math.asin(float(frame[2, 0]))
