@@ -379,20 +379,19 @@ class MagicFormula:
         """
         fz_, fz0p, dfz, dpi = self._loads(fz, self._pressure(p))
         c = self._c
-        transient = c("PTX1") != 0.0 and c("PTY1") != 0.0 and c("PTY2") != 0.0
-        if not self.is_52 and (self.c_x is None or self.c_y is None) and not transient:
-            raise TirKeyError(
-                f"{self.source}: MF {self.version} relaxation lengths need [STRUCTURAL] "
-                "LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS (sigma = K / c), or the "
-                "relaxation-length coefficients PTX1, PTY1, PTY2."
-            )
         if not self.is_52 and self.c_x is not None and self.c_y is not None:
             cx = self.c_x * (1 + c("PCFX1") * dfz + c("PCFX2") * dfz**2) * (1 + c("PCFX3") * dpi)
             cy = self.c_y * (1 + c("PCFY1") * dfz + c("PCFY2") * dfz**2) * (1 + c("PCFY3") * dpi)
             kxk = self.fx0_factors(fz=fz, p=p)["K"]
             kya = self.fy0_factors(fz=fz, p=p)["K"]
             return abs(kxk) / cx, abs(kya) / cy, "K/c (MF-Swift, Besselink 2010 eqs. 17-19)"
-        if not transient:
+        if c("PTX1") == 0.0 or c("PTY1") == 0.0 or c("PTY2") == 0.0:
+            if not self.is_52:
+                raise TirKeyError(
+                    f"{self.source}: MF {self.version} relaxation lengths need [STRUCTURAL] "
+                    "LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS (sigma = K / c), or the "
+                    "relaxation-length coefficients PTX1, PTY1, PTY2."
+                )
             raise TirKeyError(
                 f"{self.source}: MF 5.2 relaxation lengths need nonzero PTX1, PTY1 and PTY2."
             )
