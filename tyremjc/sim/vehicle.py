@@ -254,8 +254,10 @@ def simulate(
         raise ValueError("roads need the flexible tyres (options.tyres = 'flexible').")
     model, tyres, settled = _build(options, speed, roads)
     try:
-        args = (options, speed, duration, steer, brake_from, stop_speed, record_every)
-        return _run(model, tyres, settled, *args)
+        return _run(
+            model, tyres, settled, options, speed, duration, steer, brake_from, stop_speed,
+            record_every,
+        )  # fmt: skip
     finally:  # the tyres' threads, if any
         if hasattr(tyres, "close"):
             tyres.close()
