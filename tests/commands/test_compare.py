@@ -27,12 +27,16 @@ NAMES = [
     "relaxation_length_longitudinal_m",
     "relaxation_length_lateral_m",
     "peak_fy_ratio",
+    "lateral_stiffness_n_per_m",
+    "yaw_stiffness_nm_per_rad",
 ]
 # ExternData's sample.tir has no [STRUCTURAL]: these have no file value (its relaxation
 # lengths come from its PTX/PTY coefficients instead).
 NO_STRUCTURAL = [
     "freq_long_hz",
     "longitudinal_stiffness_n_per_m",
+    "lateral_stiffness_n_per_m",
+    "yaw_stiffness_nm_per_rad",
 ]
 SHORT = ["--m", "64", "--duration", "0.25", "--window", "0.1", "--workers", "1"]
 
@@ -138,6 +142,13 @@ def test_a_short_run_keys_plot_and_the_commands_of_the_same_quantities(
     # The MuJoCo belt's n = 1 translation sits above the ring's (the sidewall preload's
     # central-force stiffness; measured +6.73 % for this tyre, +2.99 % for Table 1).
     assert out["conditions"]["freq_long_mujoco_hz"] / n1 - 1 == pytest.approx(0.0673, abs=2e-3)
+    # The yaw plate is `tyremjc stiffness --direction yaw`'s for the same tyre and load (the
+    # command checks it against the bristles in series with the ring's Green's function).
+    yaw = ["stiffness", "--direction", "yaw", "--contact", "plate", "--load-n", "4000"]
+    yaw += ["--dims", "3", "--pretension", "equilibrium", "--params", str(tyre), "--json"]
+    assert cli.main(yaw) == 0
+    c_mz = json.loads(capsys.readouterr().out)["stiffness"]
+    assert by["yaw_stiffness_nm_per_rad"]["model"] == pytest.approx(c_mz, rel=1e-6)
     compare._print_table(out)  # what the command prints without --json
     text = capsys.readouterr().out
     assert "cornering_stiffness_n_per_rad" in text and "no file value for freq_long_hz" in text
@@ -151,13 +162,15 @@ def test_the_file_side_takes_structural_where_the_file_has_it():
         "FITTYP                   = 61", "FITTYP                   = 62"
     )
     text += "[STRUCTURAL]\nLONGITUDINAL_STIFFNESS = 381913.4\nLATERAL_STIFFNESS = 157632.5\n"
-    text += "FREQ_LONG = 76.63\n"
+    text += "YAW_STIFFNESS = 5000\nFREQ_LONG = 76.63\n"
     tir = parse_tir(text, source="mf62")
     mf = MagicFormula.from_tir(tir)
     values = tir_compare.file_values(tir, mf)
     ss = steady_state(mf)
     assert values["freq_long_hz"][0] == 76.63
     assert values["longitudinal_stiffness_n_per_m"][0] == 381913.4
+    assert values["lateral_stiffness_n_per_m"][0] == 157632.5
+    assert values["yaw_stiffness_nm_per_rad"][0] == 5000.0
     assert ss.sigma_kappa_m is not None and ss.sigma_alpha_m is not None
     assert values["relaxation_length_longitudinal_m"][0] == ss.sigma_kappa_m
     assert values["relaxation_length_lateral_m"][0] == ss.sigma_alpha_m

@@ -2,11 +2,12 @@
 
 The quantities calibration did not use (:mod:`tyremjc.sim.tir_compare`): FREQ_LONG, the
 longitudinal plate stiffness, the cornering and camber stiffnesses, the pneumatic trail at
-zero slip, the relaxation lengths (MF 6.x: slip stiffness / carcass stiffness) and the
-peak Fy / Fz, at FNOMIN on the 3-D belt; a table or JSON (``quantities``: ``name``,
-``unit``, ``model``, ``tir``, ``ratio``), and ``--plot``: the rig's Fx(kappa), Fy(alpha),
-Mz(alpha) beside the Magic Formula's. The work is estimated and checked before the rigs
-run; every number is checked finite before it is printed.
+zero slip, the relaxation lengths (MF 6.x: slip stiffness / carcass stiffness), the
+peak Fy / Fz and the lateral and yaw plate stiffnesses, at FNOMIN on the 3-D belt; a
+table or JSON (``quantities``: ``name``, ``unit``, ``model``, ``tir``, ``ratio``), and
+``--plot``: the rig's Fx(kappa), Fy(alpha), Mz(alpha) beside the Magic Formula's. The
+work is estimated and checked before the rigs run; every number is checked finite before
+it is printed.
 """
 
 from __future__ import annotations
@@ -38,8 +39,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "file's FNOMIN and LONGVL, the 3-D belt, and compare with the file: FREQ_LONG (the "
         "in-plane ring's n = 1 on the fixed rim), LONGITUDINAL_STIFFNESS (plate), cornering "
         "and camber stiffness, pneumatic trail at zero slip, relaxation lengths (MF 6.x: slip "
-        "stiffness / carcass stiffness, the model's from its own rigs) and peak Fy / Fz. "
-        "docs/calibration.md.",
+        "stiffness / carcass stiffness, the model's from its own rigs), peak Fy / Fz, and "
+        "LATERAL_ and YAW_STIFFNESS (plates). docs/calibration.md.",
     )
     p.add_argument("--tir", metavar="FILE", required=True, help="the .tir property file")
     p.add_argument(

@@ -17,7 +17,13 @@ quantity                             model (rig or theory)          / file (MF, 
 ``relaxation_length_longitudinal_m`` Kxk / c_x (both the model's)   / Kxk / c_x (MF 6.x)
 ``relaxation_length_lateral_m``      C_Fa / C_Fy (both the model's) / Kya / c_y (MF 6.x)
 ``peak_fy_ratio``                    max |Fy| / Fz over the sweep   / over |alpha| <= 0.5 rad
+``lateral_stiffness_n_per_m``        plate moved sideways at FNOMIN / LATERAL_STIFFNESS
+``yaw_stiffness_nm_per_rad``         plate turned about z at FNOMIN / YAW_STIFFNESS
 ==================================== ======================================================
+
+The two plate stiffnesses are predictions where the calibration did not use them: ``calibrate
+--rig`` fits LATERAL_STIFFNESS (by k_w) only on a file without FREQ_LAT and FREQ_YAW, and
+YAW_STIFFNESS never; the lateral one is the C_Fy of the lateral relaxation length.
 
 The relaxation lengths are MF 6.x's definition on both sides (Besselink et al. 2010, eqs.
 17-19): slip stiffness over the carcass stiffness at the contact, the model's from its own
@@ -81,6 +87,8 @@ QUANTITIES = (
     ("relaxation_length_longitudinal_m", "m"),
     ("relaxation_length_lateral_m", "m"),
     ("peak_fy_ratio", "-"),
+    ("lateral_stiffness_n_per_m", "N/m"),
+    ("yaw_stiffness_nm_per_rad", "N m/rad"),
 )
 #: Slip angles of the Fy(alpha), Mz(alpha) curve [deg] (plus -+0.1 deg for C_Fa, C_Ma).
 ALPHAS_DEG = (1.0, 2.0, 4.0, 6.0, 8.0, 11.0, 15.0)
@@ -93,6 +101,8 @@ SLIP_STEP = 0.005
 #: hold; cornering.plate_lateral_stiffness's settle and push (2e-4 m at 1 mm/s).
 PLATE_LONGITUDINAL_S = 0.25 + 0.15 + 0.1
 PLATE_LATERAL_S = 0.25 + 0.2
+#: cornering.plate_yaw_stiffness's settle and turn (2.5e-4 rad at 1.25e-3 rad/s) [s].
+PLATE_YAW_S = 0.25 + 0.2
 
 
 def rig_options(
@@ -126,7 +136,7 @@ def _fnomin(tir: TirFile) -> float:
 def rig_runs(options: RollOptions) -> float:
     """The rig runs of :func:`compare_with_tir`, in units of ``options.duration`` [-]."""
     sweeps = len(ALPHAS_DEG) + 2 + len(CAMBERS_DEG) + 2 + 1 + len(SLIPS)
-    return sweeps + (PLATE_LONGITUDINAL_S + PLATE_LATERAL_S) / options.duration
+    return sweeps + (PLATE_LONGITUDINAL_S + PLATE_LATERAL_S + PLATE_YAW_S) / options.duration
 
 
 def freq_long_hz(tyre: TyreFile) -> float:
@@ -199,6 +209,8 @@ def file_values(tir: TirFile, mf: MagicFormula) -> dict[str, tuple[float | None,
     for name, attr in (
         ("freq_long_hz", "freq_long_hz"),
         ("longitudinal_stiffness_n_per_m", "longitudinal_stiffness_n_per_m"),
+        ("lateral_stiffness_n_per_m", "lateral_stiffness_n_per_m"),
+        ("yaw_stiffness_nm_per_rad", "yaw_stiffness_nm_per_rad"),
     ):
         try:
             out[name] = (float(getattr(tir, attr)), "[STRUCTURAL]")
@@ -219,7 +231,7 @@ def file_values(tir: TirFile, mf: MagicFormula) -> dict[str, tuple[float | None,
 
 
 def _run_rigs(params: TyreParams, options: RollOptions, workers: int | None) -> dict[str, Any]:
-    """The rig runs: slip-angle and camber sweeps, Fx(kappa) at alpha = 0, the two plates."""
+    """The rig runs: slip-angle and camber sweeps, Fx(kappa) at alpha = 0, the three plates."""
     alpha = cornering_sweep.cornering_curve(
         params, options, slip_angles_deg=np.array(ALPHAS_DEG), workers=workers
     ).summary()
@@ -231,7 +243,11 @@ def _run_rigs(params: TyreParams, options: RollOptions, workers: int | None) -> 
     )
     longitudinal = stiffness.plate_longitudinal(params, load=options.load, tyre=options.tyre)
     lateral = cornering.plate_lateral_stiffness(params, options)
-    return {"alpha": alpha, "camber": camber, "slip": slip, "cx": longitudinal, "cy": lateral}
+    yaw = cornering.plate_yaw_stiffness(params, options)
+    return {
+        "alpha": alpha, "camber": camber, "slip": slip, "cx": longitudinal, "cy": lateral,
+        "cmz": yaw,
+    }  # fmt: skip
 
 
 def slip_stiffness(slip: dict[str, Any]) -> float:
@@ -276,6 +292,11 @@ def _model_values(tyre: TyreFile, rigs: dict[str, Any]) -> dict[str, tuple[float
         "peak_fy_ratio": (
             float(fy[peak] / fz[peak]),
             f"max over alpha = {angles} deg (at {angles[peak]:g} deg)",
+        ),
+        "lateral_stiffness_n_per_m": (c_y, "plate moved sideways at FNOMIN"),
+        "yaw_stiffness_nm_per_rad": (
+            rigs["cmz"]["yaw_stiffness_nm_per_rad"],
+            "plate turned about z through the contact centre at FNOMIN",
         ),
         "_kxk": (kxk, ""),
     }
