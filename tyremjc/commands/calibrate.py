@@ -120,6 +120,9 @@ def run(args: argparse.Namespace) -> int:
     for r in result.refused:
         value = "-" if r.tir is None else f"{r.tir:.6g}"
         print(f"  not calibrated: {r.name} ({value}): {r.reason}")
+    for c in result.checks:
+        print(f"  check (not fitted): {c.name} {c.model:.6g} against {c.tir:.6g} {c.unit} "
+              f"(ratio {c.ratio:.3f}): {c.note}")  # fmt: skip
     bound = out["on_bound"]
     print(f"  on a bound: {', '.join(bound) if bound else 'none'}")
     print(f"  wall time {result.wall_time_s:.3f} s; wrote {args.out}")

@@ -45,7 +45,7 @@ from tyremjc.theory.tir import TirFile
 from tyremjc.theory.tir import TirKeyError
 from tyremjc.theory.tyre_size import BELT_WIDTH_FRACTION
 
-__all__ = ["Calibration", "Refused", "Target", "calibrate_from_tir", "model_values"]
+__all__ = ["Calibration", "Check", "Refused", "Target", "calibrate_from_tir", "model_values"]
 
 #: The targets refused (they need the rig), with the reason.
 RIG_TARGETS = {
@@ -104,6 +104,27 @@ class Refused:
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
+class Check:
+    """A file quantity measured on the calibrated tyre but not fitted (``calibrate --rig``).
+
+    Attributes:
+        name: The file's quantity [-].
+        unit: Its unit [-].
+        tir: The file's value [unit].
+        model: The calibrated tyre's value on the rig [unit].
+        ratio: model / tir [-].
+        note: What the rig measures, and how it relates to what was fitted [-].
+    """
+
+    name: str
+    unit: str
+    tir: float
+    model: float
+    ratio: float
+    note: str
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
 class Calibration:
     """The calibrated tyre and the report.
 
@@ -116,6 +137,8 @@ class Calibration:
             independent of m; the rig's with ``--rig``) [-].
         rig: The rig runs' settings with ``--rig`` (:mod:`tyremjc.sim.tir_rig_calibration`),
             None without [SI].
+        checks: File quantities measured on the calibrated tyre's rig, not fitted (with
+            ``--rig``: the loaded vertical plate beside the fitted proxy) [-].
     """
 
     tyre: TyreFile
@@ -124,9 +147,13 @@ class Calibration:
     wall_time_s: float
     m: int
     rig: dict[str, Any] | None = None
+    checks: tuple[Check, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``targets``, ``refused``, ``on_bound``, ``wall_time_s``, ``m`` (``rig``)."""
+        """JSON-ready: ``targets``, ``refused``, ``on_bound``, ``wall_time_s``, ``m``.
+
+        With ``--rig`` also ``rig`` (the runs' settings) and ``checks``.
+        """
         out = {
             "targets": [dataclasses.asdict(t) for t in self.targets],
             "refused": [dataclasses.asdict(r) for r in self.refused],
@@ -137,6 +164,7 @@ class Calibration:
         }
         if self.rig is not None:
             out["rig"] = self.rig
+            out["checks"] = [dataclasses.asdict(c) for c in self.checks]
         return out
 
 

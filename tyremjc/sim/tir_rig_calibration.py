@@ -34,6 +34,11 @@ and rubber):
 
 A target whose file value is missing or does not evaluate is refused with the reason, and
 so are, always, LONGITUDINAL_ and YAW_STIFFNESS (not fitted yet).
+
+Then one check, not a fit (:func:`vertical_check`): the calibrated tyre's loaded vertical
+stiffness on the plate at FNOMIN beside the file's VERTICAL_STIFFNESS, which the quick
+calibration fits by the ring's zero-load point-load stiffness (a proxy): the loaded tyre
+can be stiffer (1.20 times the file's for TNO's MF-Swift 205/60R15, docs/calibration.md).
 """
 
 from __future__ import annotations
@@ -48,8 +53,11 @@ import numpy as np
 from tyremjc.errors import ImplausibleResultError
 from tyremjc.sim import cornering
 from tyremjc.sim import cornering_sweep
+from tyremjc.sim import stiffness
 from tyremjc.sim import tir_compare
+from tyremjc.sim.roll_options import plate_tyre
 from tyremjc.sim.tir_calibration import Calibration
+from tyremjc.sim.tir_calibration import Check
 from tyremjc.sim.tir_calibration import Refused
 from tyremjc.sim.tir_calibration import Target
 from tyremjc.sim.tyre_file import TyreFile
@@ -70,7 +78,9 @@ __all__ = [
     "lateral_plan",
     "measure_rolling_resistance",
     "measure_slip_stiffness",
+    "measure_vertical_plate",
     "planned_targets",
+    "vertical_check",
 ]
 
 #: Rig runs of one Kxk evaluation: the free roll (R_e) and kappa = -+0.005 [-].
@@ -435,6 +445,54 @@ def _second_pass(
     return tyre, [kxk, rolling]
 
 
+def measure_vertical_plate(tyre: TyreFile, tir: TirFile, *, m: int) -> float:
+    """The tyre's loaded vertical stiffness on compare's rig: the plate at FNOMIN -+10 % [N/m].
+
+    :func:`tyremjc.sim.stiffness.plate_vertical_brush` on the 3-D rig tyre (the file's
+    tread, sidewall, pretension) with the rig's carcass dampers (a quasi-static test,
+    :func:`~tyremjc.sim.roll_options.plate_tyre`): ``tyremjc stiffness --direction vertical
+    --contact plate --dims 3 --pretension equilibrium``'s value.
+    """
+    options = tir_compare.rig_options(tyre, tir, m=m)
+    value, _ = stiffness.plate_vertical_brush(
+        tyre.model_params(), load=options.load, tyre=plate_tyre(options.tyre)
+    )
+    if not (math.isfinite(value) and value > 0):
+        raise ImplausibleResultError(
+            f"calibrate --rig: the vertical plate stiffness is {value!r} N/m (not positive)."
+        )
+    return value
+
+
+def vertical_check(
+    tyre: TyreFile, tir: TirFile, *, m: int, progress: Callable[[str], None] | None = None
+) -> Check | None:
+    """The loaded vertical plate beside VERTICAL_STIFFNESS (None if the file lacks it)."""
+    goal = _optional(tir, "vertical_stiffness_n_per_m")
+    if goal is None:
+        return None
+    t0 = time.perf_counter()
+    model = measure_vertical_plate(tyre, tir, m=m)
+    if progress is not None:
+        progress(
+            f"tyremjc: calibrate --rig: check: the vertical plate at FNOMIN: {model:.6g} N/m "
+            f"(VERTICAL_STIFFNESS {goal:.6g}, {model / goal - 1:+.2%}), "
+            f"{time.perf_counter() - t0:.1f} s"
+        )
+    return Check(
+        name="vertical_plate_stiffness_n_per_m",
+        unit="N/m",
+        tir=goal,
+        model=model,
+        ratio=model / goal,
+        note=(
+            "the calibrated tyre on the plate at FNOMIN -+10 % (stiffness.plate_vertical_brush, "
+            f"3-D belt, m = {m}, the rig's dampers); not fitted: the quick calibration fits "
+            "VERTICAL_STIFFNESS by the ring's zero-load point-load stiffness (a proxy)"
+        ),
+    )
+
+
 def _optional(tir: TirFile, name: str) -> float | None:
     try:
         return float(getattr(tir, name))
@@ -544,6 +602,7 @@ def calibrate_rig(
             tyre, tir, goal, m=quick.m, tolerance=tolerance, progress=progress
         )
         targets.append(target)
+    check = vertical_check(tyre, tir, m=quick.m, progress=progress)
     return dataclasses.replace(
         quick,
         tyre=tyre,
@@ -556,6 +615,7 @@ def calibrate_rig(
             "roll_duration_s": roll_duration,
             "tolerance": tolerance,
         },
+        checks=() if check is None else (check,),
     )
 
 
