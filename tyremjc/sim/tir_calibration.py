@@ -45,7 +45,15 @@ from tyremjc.theory.tir import TirFile
 from tyremjc.theory.tir import TirKeyError
 from tyremjc.theory.tyre_size import BELT_WIDTH_FRACTION
 
-__all__ = ["Calibration", "Check", "Refused", "Target", "calibrate_from_tir", "model_values"]
+__all__ = [
+    "Calibration",
+    "Check",
+    "Refused",
+    "Target",
+    "calibrate_from_tir",
+    "fit_out_of_plane_modes",
+    "model_values",
+]
 
 #: The targets refused (they need the rig), with the reason.
 RIG_TARGETS = {
@@ -267,9 +275,20 @@ def _fit_string_length(tyre: TyreFile, target: float) -> tuple[TyreFile, bool]:
     return _with(tyre, "sidewall", string_length=ls), on_bound
 
 
-def _fit_out_of_plane(
+def fit_out_of_plane_modes(
     tyre: TyreFile, f_lat: float | None, f_yaw: float | None
 ) -> tuple[TyreFile, dict[str, bool]]:
+    """k_w and k_phi fitted to FREQ_LAT and FREQ_YAW (step 6 of the module docstring).
+
+    Args:
+        tyre: The tyre file (its EI_y, GJ and inflated state are kept).
+        f_lat: The n = 0 lateral mode [Hz], or None to keep k_w.
+        f_yaw: The n = 1 tilt / yaw mode [Hz], or None to keep k_phi.
+
+    Returns:
+        The tyre with the two stiffnesses, and for each fitted one whether it sits on its
+        bound (k_w in [1e2, 1e9] N/m^2, k_phi in [1, 1e8] N m/rad per m).
+    """
     bounds = {"lateral_sidewall_stiffness": (1e2, 1e9), "twist_sidewall_stiffness": (1e0, 1e8)}
     goals = {"lateral_sidewall_stiffness": ("freq_lat_hz", f_lat)}
     goals["twist_sidewall_stiffness"] = ("freq_yaw_hz", f_yaw)
@@ -359,7 +378,7 @@ def calibrate_from_tir(tir: TirFile, *, base: TyreFile | None = None, m: int = 6
         parameters["vertical_stiffness_n_per_m"] = "sidewall.string_length"
     f_lat = _get(tir, "freq_lat_hz", refused)
     f_yaw = _get(tir, "freq_yaw_hz", refused)
-    tyre, flags = _fit_out_of_plane(tyre, f_lat, f_yaw)
+    tyre, flags = fit_out_of_plane_modes(tyre, f_lat, f_yaw)
     for name, goal, field in (
         ("freq_lat_hz", f_lat, "lateral_sidewall_stiffness"),
         ("freq_yaw_hz", f_yaw, "twist_sidewall_stiffness"),
