@@ -118,18 +118,19 @@ def test_calibrate_rig_fits_the_slip_stiffness_and_cornering_remeasures_it(tmp_p
     out = tmp_path / "tyre.toml"
     argv = ["calibrate", "--tir", str(MF61), "--out", str(out), "--rig", *RIG_SHORT]
     argv += ["--roll-duration", "0.6", "--json"]  # (the default 1.6 s: docs/calibration.md)
-    assert cli.main(argv) == 0
+    assert cli.main([*argv, "--fit-cornering"]) == 0
     captured = capsys.readouterr()
     report = json.loads(captured.out)
     # The estimate before the rig work, then one progress line per evaluation.
     err = captured.err.splitlines()
     assert "Kxk (slip rig)" in err[0] and "LATERAL" not in err[0]
-    assert "rolling resistance (free roll)" in err[0]
+    assert "rolling resistance (free roll)" in err[0] and "--fit-cornering" in err[0]
     assert "s of CPU" in err[0] and "up to 8 evaluations" in err[0] and "--max-minutes 10" in err[0]
-    target, rolling = report["targets"][-2:]
+    target, rolling, across = report["targets"][-3:]
     assert target["name"] == "longitudinal_slip_stiffness_n"
     assert rolling["name"] == "rolling_resistance_n"
-    evaluations = target["evaluations"] + rolling["evaluations"]
+    assert across["name"] == "cornering_stiffness_n_per_rad"
+    evaluations = target["evaluations"] + rolling["evaluations"] + across["evaluations"]
     assert sum(" evaluation " in line for line in err) == evaluations
     assert sum("rolling resistance of the final tyre" in line for line in err) == 1
     kxk_file = steady_state(MagicFormula.from_tir(read_tir(MF61))).kxk_n
@@ -151,7 +152,13 @@ def test_calibrate_rig_fits_the_slip_stiffness_and_cornering_remeasures_it(tmp_p
     assert tyre.rubber.sidewall_damping == rolling["value"]
     assert tyre.rubber.belt_damping == pytest.approx(2e-6 * rolling["value"] / 2000.0, rel=1e-12)
     assert tyre.tread.brush_tangential_stiffness == target["value"]
-    assert tyre.tread.brush_lateral_stiffness is None  # isotropic: the lateral follows
+    # --fit-cornering: the tread across fitted to |Kya| last (the bristles along kept).
+    kya_file = abs(steady_state(MagicFormula.from_tir(read_tir(MF61))).kya_n_per_rad)
+    assert across["tir"] == kya_file and abs(across["residual"]) < 0.01
+    assert across["parameter"] == "tread.brush_lateral_stiffness" and not across["on_bound"]
+    assert tyre.tread.brush_lateral_stiffness == across["value"]
+    # Measured: 3 evaluations; the tread across 0.65 of the tread along (by hand before).
+    assert across["evaluations"] <= 5 and across["value"] < target["value"]
     # The independent run on the written file.
     speed_kmh = 16.7 * 3.6  # LONGVL
     corner = ["cornering", "--slip-angles-deg=0", "--slips=-0.005,0.005", "--params", str(out)]
@@ -169,6 +176,14 @@ def test_calibrate_rig_fits_the_slip_stiffness_and_cornering_remeasures_it(tmp_p
     rr = json.loads(capsys.readouterr().out)["rolling_resistance_n"]
     assert abs(rr / rr_file - 1) < 0.01
     assert rr == pytest.approx(rolling["model"], rel=1e-6)
+    # `tyremjc cornering` on the written file re-measures the fitted cornering stiffness.
+    corner = ["cornering", "--slip-angles-deg=1", "--params", str(out), "-m", "64"]
+    corner += ["--pretension", "equilibrium", "--load-n", "4000"]
+    corner += ["--speed-kmh", repr(speed_kmh), *RIG_SHORT, "--json"]
+    assert cli.main(corner) == 0
+    c_fa = json.loads(capsys.readouterr().out)["cornering_stiffness_n_per_rad"]
+    assert abs(c_fa / kya_file - 1) < 0.01
+    assert c_fa == pytest.approx(across["model"], rel=1e-6)
 
 
 def test_calibrate_rig_refusals(tmp_path, capsys):
@@ -183,6 +198,8 @@ def test_calibrate_rig_refusals(tmp_path, capsys):
     assert not out.exists()
     assert cli.main(["calibrate", "--tir", str(MF61), "--out", str(out), "--rig", "-m", "32"]) == 2
     assert ">= 64" in capsys.readouterr().err and not out.exists()
+    assert cli.main(["calibrate", "--tir", str(MF61), "--out", str(out), "--fit-cornering"]) == 2
+    assert "--fit-cornering needs --rig" in capsys.readouterr().err and not out.exists()
     # The synthetic MF 6.2 file has FREQ_LAT: k_w is the mode's, LATERAL_STIFFNESS refused
     # (naming it), and no Fx coefficients: Kxk refused (naming them); no rig work at all.
     tir = tmp_path / "t62.tir"

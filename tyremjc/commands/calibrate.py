@@ -8,8 +8,10 @@ carcass's dampers (one factor on ``[rubber]`` sidewall_damping and belt_damping)
 LATERAL_STIFFNESS by k_w on the lateral plate where the file has no FREQ_LAT / FREQ_YAW
 (:mod:`tyremjc.sim.tir_rig_calibration`), after an estimate on stderr (refused above
 ``--max-minutes``) and with a progress line per rig evaluation; the other plate stiffnesses
-stay refused with the reason. Each target's residual, what sits on a bound and the wall
-time are reported; the calibrated tyre is written as a tyre file (``--out``, atomically).
+stay refused with the reason; ``--fit-cornering`` adds the cornering stiffness Kya by the
+tread across (then no longer a prediction). Each target's residual, what sits on a bound
+and the wall time are reported; the calibrated tyre is written as a tyre file (``--out``,
+atomically).
 """
 
 from __future__ import annotations
@@ -64,6 +66,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "tens of seconds",
     )
     p.add_argument(
+        "--fit-cornering",
+        action="store_true",
+        help="with --rig: also fit the tread across (brush_lateral_stiffness) to the file's "
+        "cornering stiffness Kya on the cornering rig (alpha = -+0.1 deg); off by default: "
+        "the tread stays isotropic and the cornering stiffness is compare's prediction",
+    )
+    p.add_argument(
         "--max-minutes",
         type=float,
         default=10.0,
@@ -95,6 +104,8 @@ def run(args: argparse.Namespace) -> int:
     """Runs the subcommand."""
     check_output_file(args.out, "--out", (".toml",))
     validate_m(args.m)
+    if args.fit_cornering and not args.rig:
+        raise ValueError("--fit-cornering needs --rig (it fits on the cornering rig).")
     if args.rig:
         _check_rig_args(args)
     tir = read_tir(args.tir)
@@ -160,7 +171,10 @@ def _rig(quick, tir, args: argparse.Namespace):
     )
     params = quick.tyre.model_params()
     _guard.check_rig_inputs(params, options.tyre)
-    per_evaluation = rig.evaluation_runs(tir, args.duration, args.roll_duration)
+    cornering = args.fit_cornering
+    per_evaluation = rig.evaluation_runs(
+        tir, args.duration, args.roll_duration, cornering=cornering
+    )
     most = rig.MAX_EVALUATIONS * per_evaluation
     advice = "a shorter --duration, --max-minutes"
     if most > 0:
@@ -182,8 +196,9 @@ def _rig(quick, tir, args: argparse.Namespace):
         "longitudinal_slip_stiffness_n": "Kxk (slip rig)",
         "rolling_resistance_n": "rolling resistance (free roll)",
         "lateral_stiffness_n_per_m": "LATERAL_STIFFNESS (plate)",
+        "cornering_stiffness_n_per_rad": "Kya (the tread across, --fit-cornering)",
     }
-    planned = [names[t] for t in rig.planned_targets(tir)]
+    planned = [names[t] for t in rig.planned_targets(tir, cornering=cornering)]
     print(
         f"tyremjc: note: calibrate --rig: {', '.join(planned) or 'nothing to fit'} at "
         f"{options.load:g} N, {options.speed * 3.6:.4g} km/h (3-D belt): {work}, typically 3 "
@@ -202,5 +217,6 @@ def _rig(quick, tir, args: argparse.Namespace):
         window=args.window,
         roll_duration=args.roll_duration,
         workers=args.workers,
+        cornering=cornering,
         progress=progress,
     )

@@ -32,8 +32,14 @@ and rubber):
   tread's radial and tangential dampers (kept) set a floor: a file whose rolling
   resistance lies below what the tread alone loses ends on the lower bound, reported.
 
+On request (``cornering=True``, ``--fit-cornering``), after those two and before the
+lateral plate: the cornering stiffness |Kya| at FNOMIN by ``brush_lateral_stiffness`` (the
+tread across; the bristles along kept) on the cornering rig at alpha = -+0.1 deg
+(:func:`fit_cornering_stiffness`); the cornering stiffness is then fitted, not predicted.
+
 A target whose file value is missing or does not evaluate is refused with the reason, and
-so are, always, LONGITUDINAL_ and YAW_STIFFNESS (not fitted yet).
+so are, always, LONGITUDINAL_ and YAW_STIFFNESS (not fitted yet). The root find is
+:mod:`tyremjc.sim.tir_rig_root`'s.
 
 Then one check, not a fit (:func:`vertical_check`): the calibrated tyre's loaded vertical
 stiffness on the plate at FNOMIN beside the file's VERTICAL_STIFFNESS, which the quick
@@ -59,7 +65,10 @@ from tyremjc.sim.roll_options import plate_tyre
 from tyremjc.sim.tir_calibration import Calibration
 from tyremjc.sim.tir_calibration import Check
 from tyremjc.sim.tir_calibration import Refused
-from tyremjc.sim.tir_calibration import Target
+from tyremjc.sim.tir_rig_root import MAX_EVALUATIONS
+from tyremjc.sim.tir_rig_root import RigTarget
+from tyremjc.sim.tir_rig_root import log_root as _log_root
+from tyremjc.sim.tir_rig_root import rig_target as _rig_target
 from tyremjc.sim.tyre_file import TyreFile
 from tyremjc.theory.magic_formula import MagicFormula
 from tyremjc.theory.magic_formula import steady_state
@@ -72,10 +81,12 @@ __all__ = [
     "RigTarget",
     "calibrate_rig",
     "evaluation_runs",
+    "fit_cornering_stiffness",
     "fit_lateral_stiffness",
     "fit_rolling_resistance",
     "fit_slip_stiffness",
     "lateral_plan",
+    "measure_cornering_stiffness",
     "measure_rolling_resistance",
     "measure_slip_stiffness",
     "measure_vertical_plate",
@@ -85,12 +96,13 @@ __all__ = [
 
 #: Rig runs of one Kxk evaluation: the free roll (R_e) and kappa = -+0.005 [-].
 RUNS_PER_EVALUATION = 3
-#: Most Kxk evaluations of the root find (measured: 3 on ExternData's 205/60R15) [-].
-MAX_EVALUATIONS = 8
 #: The bristle stiffness's bounds [N/m^2].
 STIFFNESS_BOUNDS = (1e5, 1e10)
 KXK_PARAMETER = "tread.brush_tangential_stiffness"
 KW_PARAMETER = "out_of_plane.lateral_sidewall_stiffness"
+KYA_PARAMETER = "tread.brush_lateral_stiffness"
+#: Rig runs of one Kya evaluation (``cornering=True``): alpha = -+0.1 deg [-].
+KYA_RUNS_PER_EVALUATION = 2
 #: k_w's bounds, the quick calibration's [N/m^2].
 KW_BOUNDS = (1e2, 1e9)
 RR_PARAMETER = "rubber.sidewall_damping"
@@ -103,21 +115,6 @@ RR_DURATION, RR_WINDOW = 1.6, 0.3
 #: The factor on the carcass's dampers: its bounds [-].
 LOSS_FACTOR_BOUNDS = (1e-3, 1e2)
 _PLATE_REASON = "not fitted by --rig yet (the plate rigs run in tyremjc compare)"
-
-
-@dataclasses.dataclass(frozen=True, kw_only=True)
-class RigTarget(Target):
-    """A target fitted on the rig: a :class:`Target` plus its cost.
-
-    Attributes:
-        wall_time_s: Wall time of this target's fit [s].
-        evaluations: Rig evaluations of the root find [-].
-        history: (parameter value, model value) of each evaluation [SI].
-    """
-
-    wall_time_s: float
-    evaluations: int
-    history: tuple[tuple[float, float], ...]
 
 
 def measure_slip_stiffness(
@@ -147,109 +144,6 @@ def measure_slip_stiffness(
 def _with_stiffness(tyre: TyreFile, k: float) -> TyreFile:
     return dataclasses.replace(
         tyre, tread=dataclasses.replace(tyre.tread, brush_tangential_stiffness=k)
-    )
-
-
-def _next_x(points: list[tuple[float, float]], low: float, high: float) -> float:
-    """The next log-stiffness (secant; a slope-1 step after the first point).
-
-    Inside the bracket when one is known (else its middle), and inside the bounds.
-    """
-    x1, y1 = points[-1]
-    slope = 1.0
-    if len(points) > 1:
-        x0, y0 = points[-2]
-        if x1 != x0 and (y1 - y0) / (x1 - x0) > 0:
-            slope = (y1 - y0) / (x1 - x0)
-    x = x1 - y1 / slope
-    below = [p for p in points if p[1] < 0]
-    above = [p for p in points if p[1] > 0]
-    if below and above:
-        a = max(p[0] for p in below)
-        b = min(p[0] for p in above)
-        lo, hi = min(a, b), max(a, b)
-        if not lo < x < hi:
-            x = 0.5 * (lo + hi)
-    return min(max(x, low), high)
-
-
-@dataclasses.dataclass(frozen=True)
-class _Root:
-    """The result of :func:`_log_root`: the best point and the history."""
-
-    value: float
-    model: float
-    on_bound: bool
-    history: tuple[tuple[float, float], ...]
-    wall_time_s: float
-
-
-def _log_root(
-    measure: Callable[[float], float],
-    start: float,
-    goal: float,
-    bounds: tuple[float, float],
-    *,
-    tolerance: float,
-    label: str,
-    progress: Callable[[str], None] | None,
-) -> _Root:
-    """The parameter at which measure(parameter) = goal: secants on log against log.
-
-    Stops at |measure / goal - 1| <= tolerance, after :data:`MAX_EVALUATIONS`, or pinned on a
-    bound; returns the best point (``on_bound`` when it sits on a bound short of the goal).
-    """
-    t_start = time.perf_counter()
-    low, high = (math.log(b) for b in bounds)
-    points: list[tuple[float, float]] = []
-    history: list[tuple[float, float]] = []
-    k, x = start, math.log(start)
-    best = None
-    for i in range(MAX_EVALUATIONS):
-        t0 = time.perf_counter()
-        model = measure(k)
-        y = math.log(model / goal)
-        points.append((x, y))
-        history.append((k, model))
-        if best is None or abs(y) < abs(best[1]):
-            best = (x, y, k, model)
-        if progress is not None:
-            progress(
-                f"tyremjc: calibrate --rig: {label} evaluation {i + 1}: {k:.5g} -> "
-                f"{model:.6g} (file {goal:.6g}, {model / goal - 1:+.2%}), "
-                f"{time.perf_counter() - t0:.1f} s"
-            )
-        if abs(model / goal - 1) <= tolerance:
-            break
-        x_new = _next_x(points, low, high)
-        if x_new == x:  # pinned on a bound
-            break
-        x, k = x_new, math.exp(x_new)
-    bx, _, bk, bmodel = best
-    pinned = any(math.isclose(bx, b, rel_tol=0, abs_tol=1e-12) for b in (low, high))
-    return _Root(
-        value=bk,
-        model=bmodel,
-        on_bound=pinned and abs(bmodel / goal - 1) > tolerance,
-        history=tuple(history),
-        wall_time_s=time.perf_counter() - t_start,
-    )
-
-
-def _rig_target(name: str, unit: str, goal: float, root: _Root, parameter: str, method: str):
-    return RigTarget(
-        name=name,
-        unit=unit,
-        tir=goal,
-        model=root.model,
-        residual=root.model / goal - 1.0,
-        parameter=parameter,
-        value=root.value,
-        on_bound=root.on_bound,
-        method=method,
-        wall_time_s=root.wall_time_s,
-        evaluations=len(root.history),
-        history=root.history,
     )
 
 
@@ -287,6 +181,76 @@ def fit_slip_stiffness(
     )
     target = _rig_target("longitudinal_slip_stiffness_n", "N", goal, root, KXK_PARAMETER, method)
     return _with_stiffness(tyre, root.value), target
+
+
+def measure_cornering_stiffness(
+    tyre: TyreFile,
+    tir: TirFile,
+    *,
+    m: int,
+    duration: float,
+    window: float,
+    workers: int | None = None,
+) -> float:
+    """The tyre's |C_Fa| on compare's rig (FNOMIN, LONGVL, alpha = -+0.1 deg) [N/rad]."""
+    options = tir_compare.rig_options(tyre, tir, m=m, duration=duration, window=window)
+    curve = cornering_sweep.cornering_curve(
+        tyre.model_params(), options, slip_angles_deg=np.array([]), workers=workers
+    )
+    low, high = curve.stiffness
+    c_fa = -(high["fy_n"] - low["fy_n"]) / (2 * cornering_sweep.ALPHA_STEP)
+    if not (math.isfinite(c_fa) and c_fa > 0):
+        raise ImplausibleResultError(
+            f"calibrate --rig: the rig's cornering stiffness is {c_fa!r} N/rad (not positive): "
+            "the tyre did not roll steadily; a longer --duration or a larger --m."
+        )
+    return float(c_fa)
+
+
+def fit_cornering_stiffness(
+    tyre: TyreFile,
+    tir: TirFile,
+    goal: float,
+    *,
+    m: int,
+    duration: float,
+    window: float,
+    workers: int | None = None,
+    tolerance: float = 0.01,
+    progress: Callable[[str], None] | None = None,
+) -> tuple[TyreFile, RigTarget]:
+    """Fits ``brush_lateral_stiffness`` (the tread across) to the file's |Kya|.
+
+    The opt-in target of ``calibrate --rig --fit-cornering``: the cornering stiffness is
+    then met by construction, no longer a prediction. Starts from the bristles along (the
+    isotropic tread) and keeps them.
+    """
+
+    def with_across(k: float) -> TyreFile:
+        return dataclasses.replace(
+            tyre, tread=dataclasses.replace(tyre.tread, brush_lateral_stiffness=k)
+        )
+
+    def measure(k: float) -> float:
+        return measure_cornering_stiffness(
+            with_across(k), tir, m=m, duration=duration, window=window, workers=workers
+        )
+
+    label = f"Kya [N/rad] by {KYA_PARAMETER} [N/m^2]"
+    start = tyre.tread.brush_lateral_stiffness or tyre.tread.brush_tangential_stiffness
+    root = _log_root(
+        measure, start, goal, STIFFNESS_BOUNDS, tolerance=tolerance, label=label, progress=progress
+    )
+    step = math.degrees(cornering_sweep.ALPHA_STEP)
+    method = (
+        f"cornering rig at FNOMIN, LONGVL: -(Fy(+{step:g} deg) - Fy(-{step:g} deg)) / "
+        f"{2 * step:g} deg (tyremjc compare's), 3-D belt, m = {m}, {duration:g} s per point "
+        f"({window:g} s window); the bristles along kept; fitted on request (--fit-cornering): "
+        f"the cornering stiffness is then not a prediction; tolerance {tolerance:g}"
+    )
+    name = "cornering_stiffness_n_per_rad"
+    target = _rig_target(name, "N/rad", goal, root, KYA_PARAMETER, method)
+    return with_across(root.value), target
 
 
 def _with_kw(tyre: TyreFile, k_w: float) -> TyreFile:
@@ -510,6 +474,15 @@ def _file_kxk(tir: TirFile) -> tuple[float | None, float | None, str]:
     return ss.kxk_n, ss.rolling_resistance_n, ""
 
 
+def _file_kya(tir: TirFile) -> tuple[float | None, str]:
+    """(|Kya| at FNOMIN, the reason when the MF does not evaluate) of the file."""
+    try:
+        tir_compare.check_file_side(tir, what="calibrate --rig")
+    except ValueError as e:
+        return None, f"the file's Magic Formula does not evaluate: {e}"
+    return abs(steady_state(MagicFormula.from_tir(tir)).kya_n_per_rad), ""
+
+
 def lateral_plan(tir: TirFile) -> str:
     """Why LATERAL_STIFFNESS is not fitted on the plate, or "" when it is."""
     if _optional(tir, "lateral_stiffness_n_per_m") is None:
@@ -524,18 +497,22 @@ def lateral_plan(tir: TirFile) -> str:
     return ""
 
 
-def planned_targets(tir: TirFile) -> tuple[str, ...]:
-    """The targets ``--rig`` fits for this file, in order."""
+def planned_targets(tir: TirFile, *, cornering: bool = False) -> tuple[str, ...]:
+    """The targets ``--rig`` fits for this file, in order (``cornering``: --fit-cornering)."""
     kxk, rolling, _ = _file_kxk(tir)
     out = ("longitudinal_slip_stiffness_n",) if kxk is not None else ()
     out = (*out, "rolling_resistance_n") if rolling is not None else out
+    out = (*out, "cornering_stiffness_n_per_rad") if cornering and kxk is not None else out
     return (*out, "lateral_stiffness_n_per_m") if not lateral_plan(tir) else out
 
 
-def evaluation_runs(tir: TirFile, duration: float, roll_duration: float = RR_DURATION) -> float:
+def evaluation_runs(
+    tir: TirFile, duration: float, roll_duration: float = RR_DURATION, *, cornering: bool = False
+) -> float:
     """Rig runs of ``duration`` that one evaluation of every planned target takes [-]."""
-    planned = planned_targets(tir)
+    planned = planned_targets(tir, cornering=cornering)
     runs = RUNS_PER_EVALUATION if "longitudinal_slip_stiffness_n" in planned else 0.0
+    runs += KYA_RUNS_PER_EVALUATION if "cornering_stiffness_n_per_rad" in planned else 0.0
     runs += roll_duration / duration if "rolling_resistance_n" in planned else 0.0
     if "lateral_stiffness_n_per_m" in planned:
         runs += tir_compare.PLATE_LATERAL_S / duration
@@ -551,6 +528,7 @@ def calibrate_rig(
     roll_duration: float = RR_DURATION,
     workers: int | None = None,
     tolerance: float = 0.01,
+    cornering: bool = False,
     progress: Callable[[str], None] | None = None,
 ) -> Calibration:
     """Adds the rig targets to the quick calibration (the module docstring).
@@ -564,6 +542,9 @@ def calibrate_rig(
             :data:`RR_WINDOW`).
         workers: Processes of the slip points (default the local cores).
         tolerance: |model / file - 1| at which each root find stops [-].
+        cornering: Also fit the tread across to the file's cornering stiffness
+            (:func:`fit_cornering_stiffness`; ``--fit-cornering``), after Kxk and the
+            rolling resistance and before the lateral plate (whose bristles it sets).
         progress: Called with a line per evaluation.
 
     Returns:
@@ -595,6 +576,17 @@ def calibrate_rig(
                 workers=workers, tolerance=tolerance, roll_duration=roll_duration,
                 progress=progress,
             )  # fmt: skip
+    refused_kya = ()
+    if cornering:
+        kya, why = _file_kya(tir)
+        if kya is None:
+            refused_kya = (Refused(name="cornering_stiffness_n_per_rad", tir=None, reason=why),)
+        else:
+            tyre, target = fit_cornering_stiffness(
+                tyre, tir, kya, m=quick.m, duration=duration, window=window, workers=workers,
+                tolerance=tolerance, progress=progress,
+            )  # fmt: skip
+            targets.append(target)
     reasons["lateral_stiffness_n_per_m"] = lateral_plan(tir)
     if not reasons["lateral_stiffness_n_per_m"]:
         goal = tir.lateral_stiffness_n_per_m
@@ -607,7 +599,10 @@ def calibrate_rig(
         quick,
         tyre=tyre,
         targets=(*quick.targets, *targets),
-        refused=_refused(quick.refused, {t.name for t in targets}, reasons, rolling),
+        refused=(
+            *_refused(quick.refused, {t.name for t in targets}, reasons, rolling),
+            *refused_kya,
+        ),
         wall_time_s=quick.wall_time_s + time.perf_counter() - start,
         rig={
             "duration_s": duration,
