@@ -98,9 +98,7 @@ __all__ = [
 RUNS_PER_EVALUATION = 3
 #: The bristle stiffness's bounds [N/m^2].
 STIFFNESS_BOUNDS = (1e5, 1e10)
-KXK_PARAMETER = "tread.brush_tangential_stiffness"
 KW_PARAMETER = "out_of_plane.lateral_sidewall_stiffness"
-KYA_PARAMETER = "tread.brush_lateral_stiffness"
 #: Rig runs of one Kya evaluation (``cornering=True``): alpha = -+0.1 deg [-].
 KYA_RUNS_PER_EVALUATION = 2
 #: k_w's bounds, the quick calibration's [N/m^2].
@@ -141,46 +139,78 @@ def measure_slip_stiffness(
     return kxk
 
 
-def _with_stiffness(tyre: TyreFile, k: float) -> TyreFile:
-    return dataclasses.replace(
-        tyre, tread=dataclasses.replace(tyre.tread, brush_tangential_stiffness=k)
-    )
+def _with_tread(tyre: TyreFile, field: str, k: float) -> TyreFile:
+    return dataclasses.replace(tyre, tread=dataclasses.replace(tyre.tread, **{field: k}))
 
 
-def fit_slip_stiffness(
+@dataclasses.dataclass(frozen=True)
+class _TreadFit:
+    """One tread stiffness fitted to one slip-rig quantity: what varies between the fits."""
+
+    name: str  # the target's name
+    unit: str
+    field: str  # the [tread] key fitted
+    measure: Callable[..., float]  # (tyre, tir, *, m, duration, window, workers) -> value
+    start: float
+    how: str  # the rig's measurement, for the method
+
+
+def _fit_tread(
     tyre: TyreFile,
     tir: TirFile,
     goal: float,
+    fit: _TreadFit,
     *,
     m: int,
     duration: float,
     window: float,
-    workers: int | None = None,
-    tolerance: float = 0.01,
-    progress: Callable[[str], None] | None = None,
+    workers: int | None,
+    tolerance: float,
+    progress: Callable[[str], None] | None,
 ) -> tuple[TyreFile, RigTarget]:
-    """Fits ``brush_tangential_stiffness`` to the file's Kxk (the module docstring)."""
+    """The root find of a tread stiffness on compare's slip rig; the tyre and the target."""
 
     def measure(k: float) -> float:
-        trial = _with_stiffness(tyre, k)
-        return measure_slip_stiffness(
-            trial, tir, m=m, duration=duration, window=window, workers=workers
-        )
+        trial = _with_tread(tyre, fit.field, k)
+        return fit.measure(trial, tir, m=m, duration=duration, window=window, workers=workers)
 
-    label = f"Kxk [N] by {KXK_PARAMETER} [N/m^2]"
-    start = tyre.tread.brush_tangential_stiffness
+    parameter = f"tread.{fit.field}"
+    label = f"{_LABELS[fit.name]} [{fit.unit}] by {parameter} [N/m^2]"
     root = _log_root(
-        measure, start, goal, STIFFNESS_BOUNDS, tolerance=tolerance, label=label, progress=progress
-    )
-    step = tir_compare.SLIP_STEP
+        measure, fit.start, goal, STIFFNESS_BOUNDS, tolerance=tolerance, label=label,
+        progress=progress,
+    )  # fmt: skip
     method = (
-        f"cornering rig at FNOMIN, LONGVL, alpha = 0: (Fx(+{step}) - Fx(-{step})) / "
-        f"{2 * step} (tyremjc compare's), 3-D belt, m = {m}, {duration:g} s per point "
-        f"({window:g} s window); the lateral bristles follow (brush_lateral_stiffness None); "
-        f"tolerance {tolerance:g}"
+        f"{fit.how} (tyremjc compare's), 3-D belt, m = {m}, {duration:g} s per point "
+        f"({window:g} s window); tolerance {tolerance:g}"
     )
-    target = _rig_target("longitudinal_slip_stiffness_n", "N", goal, root, KXK_PARAMETER, method)
-    return _with_stiffness(tyre, root.value), target
+    target = _rig_target(fit.name, fit.unit, goal, root, parameter, method)
+    return _with_tread(tyre, fit.field, root.value), target
+
+
+_LABELS = {"longitudinal_slip_stiffness_n": "Kxk", "cornering_stiffness_n_per_rad": "Kya"}
+
+
+def fit_slip_stiffness(
+    tyre: TyreFile, tir: TirFile, goal: float, *, m: int, duration: float, window: float,
+    workers: int | None = None, tolerance: float = 0.01,
+    progress: Callable[[str], None] | None = None,
+) -> tuple[TyreFile, RigTarget]:  # fmt: skip
+    """Fits ``brush_tangential_stiffness`` to the file's Kxk (the module docstring)."""
+    step = tir_compare.SLIP_STEP
+    fit = _TreadFit(
+        name="longitudinal_slip_stiffness_n",
+        unit="N",
+        field="brush_tangential_stiffness",
+        measure=measure_slip_stiffness,
+        start=tyre.tread.brush_tangential_stiffness,
+        how=f"cornering rig at FNOMIN, LONGVL, alpha = 0: (Fx(+{step}) - Fx(-{step})) / "
+        f"{2 * step}; the lateral bristles follow (brush_lateral_stiffness None)",
+    )
+    return _fit_tread(
+        tyre, tir, goal, fit, m=m, duration=duration, window=window, workers=workers,
+        tolerance=tolerance, progress=progress,
+    )  # fmt: skip
 
 
 def measure_cornering_stiffness(
@@ -208,49 +238,31 @@ def measure_cornering_stiffness(
 
 
 def fit_cornering_stiffness(
-    tyre: TyreFile,
-    tir: TirFile,
-    goal: float,
-    *,
-    m: int,
-    duration: float,
-    window: float,
-    workers: int | None = None,
-    tolerance: float = 0.01,
+    tyre: TyreFile, tir: TirFile, goal: float, *, m: int, duration: float, window: float,
+    workers: int | None = None, tolerance: float = 0.01,
     progress: Callable[[str], None] | None = None,
-) -> tuple[TyreFile, RigTarget]:
+) -> tuple[TyreFile, RigTarget]:  # fmt: skip
     """Fits ``brush_lateral_stiffness`` (the tread across) to the file's |Kya|.
 
     The opt-in target of ``calibrate --rig --fit-cornering``: the cornering stiffness is
     then met by construction, no longer a prediction. Starts from the bristles along (the
     isotropic tread) and keeps them.
     """
-
-    def with_across(k: float) -> TyreFile:
-        return dataclasses.replace(
-            tyre, tread=dataclasses.replace(tyre.tread, brush_lateral_stiffness=k)
-        )
-
-    def measure(k: float) -> float:
-        return measure_cornering_stiffness(
-            with_across(k), tir, m=m, duration=duration, window=window, workers=workers
-        )
-
-    label = f"Kya [N/rad] by {KYA_PARAMETER} [N/m^2]"
-    start = tyre.tread.brush_lateral_stiffness or tyre.tread.brush_tangential_stiffness
-    root = _log_root(
-        measure, start, goal, STIFFNESS_BOUNDS, tolerance=tolerance, label=label, progress=progress
-    )
     step = math.degrees(cornering_sweep.ALPHA_STEP)
-    method = (
-        f"cornering rig at FNOMIN, LONGVL: -(Fy(+{step:g} deg) - Fy(-{step:g} deg)) / "
-        f"{2 * step:g} deg (tyremjc compare's), 3-D belt, m = {m}, {duration:g} s per point "
-        f"({window:g} s window); the bristles along kept; fitted on request (--fit-cornering): "
-        f"the cornering stiffness is then not a prediction; tolerance {tolerance:g}"
+    fit = _TreadFit(
+        name="cornering_stiffness_n_per_rad",
+        unit="N/rad",
+        field="brush_lateral_stiffness",
+        measure=measure_cornering_stiffness,
+        start=tyre.tread.brush_lateral_stiffness or tyre.tread.brush_tangential_stiffness,
+        how=f"cornering rig at FNOMIN, LONGVL: -(Fy(+{step:g} deg) - Fy(-{step:g} deg)) / "
+        f"{2 * step:g} deg; the bristles along kept; fitted on request (--fit-cornering): the "
+        "cornering stiffness is then not a prediction",
     )
-    name = "cornering_stiffness_n_per_rad"
-    target = _rig_target(name, "N/rad", goal, root, KYA_PARAMETER, method)
-    return with_across(root.value), target
+    return _fit_tread(
+        tyre, tir, goal, fit, m=m, duration=duration, window=window, workers=workers,
+        tolerance=tolerance, progress=progress,
+    )  # fmt: skip
 
 
 def _with_kw(tyre: TyreFile, k_w: float) -> TyreFile:
@@ -556,13 +568,14 @@ def calibrate_rig(
     reasons = {"rolling_resistance_n": why}
     if rolling is None and not why:
         reasons["rolling_resistance_n"] = "not in the file (no rolling-resistance moment, QSY*)"
+    slip_rig = {
+        "m": quick.m, "duration": duration, "window": window, "workers": workers,
+        "tolerance": tolerance, "progress": progress,
+    }  # fmt: skip
     if kxk is None:
         reasons["longitudinal_slip_stiffness_n"] = why
     else:
-        tyre, target = fit_slip_stiffness(
-            tyre, tir, kxk, m=quick.m, duration=duration, window=window, workers=workers,
-            tolerance=tolerance, progress=progress,
-        )  # fmt: skip
+        tyre, target = fit_slip_stiffness(tyre, tir, kxk, **slip_rig)
         targets.append(target)
     if rolling is not None:
         tyre, target = fit_rolling_resistance(
@@ -582,10 +595,7 @@ def calibrate_rig(
         if kya is None:
             refused_kya = (Refused(name="cornering_stiffness_n_per_rad", tir=None, reason=why),)
         else:
-            tyre, target = fit_cornering_stiffness(
-                tyre, tir, kya, m=quick.m, duration=duration, window=window, workers=workers,
-                tolerance=tolerance, progress=progress,
-            )  # fmt: skip
+            tyre, target = fit_cornering_stiffness(tyre, tir, kya, **slip_rig)
             targets.append(target)
     reasons["lateral_stiffness_n_per_m"] = lateral_plan(tir)
     if not reasons["lateral_stiffness_n_per_m"]:
