@@ -247,7 +247,6 @@ def test_calibrate_rig_fits_the_lateral_plate_stiffness(tmp_path, capsys):
     # The check, not a fit: the written tyre's loaded vertical plate beside VERTICAL_STIFFNESS
     # (fitted by the zero-load proxy), re-run here on compare's rig tyre.
     from tyremjc.sim import stiffness
-    from tyremjc.sim.roll_options import plate_tyre
 
     (check,) = report["checks"]
     assert check["name"] == "vertical_plate_stiffness_n_per_m"
@@ -255,7 +254,7 @@ def test_calibrate_rig_fits_the_lateral_plate_stiffness(tmp_path, capsys):
     assert check["ratio"] == pytest.approx(check["model"] / check["tir"], rel=1e-15)
     options = tir_compare.rig_options(tyre, read, m=64)
     k_z, _ = stiffness.plate_vertical_brush(
-        tyre.model_params(), load=options.load, tyre=plate_tyre(options.tyre)
+        tyre.model_params(), load=options.load, tyre=options.tyre
     )
     assert k_z == pytest.approx(check["model"], rel=1e-6)
     assert "check: the vertical plate at FNOMIN" in captured.err

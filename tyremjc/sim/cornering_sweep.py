@@ -134,13 +134,24 @@ class CorneringCurve:
             "convention": CONVENTION,
             "wall_time_s": self.wall_time,
         }
+        out.update(self.slopes())
+        return out
+
+    def slopes(self) -> dict[str, float]:
+        """The central differences at the sweep's origin (the two extra runs).
+
+        A slip-angle sweep: ``cornering_stiffness_n_per_rad`` = -dFy/dalpha and
+        ``aligning_stiffness_nm_per_rad`` = dMz/dalpha at -+:data:`ALPHA_STEP`; a camber
+        sweep: ``camber_stiffness_n_per_rad`` = -dFy/dgamma at -+:data:`CAMBER_STEP`.
+        """
+        low, high = self.stiffness
         if self.sweep == "slip_angle":
             step = 2 * ALPHA_STEP
-            out["cornering_stiffness_n_per_rad"] = -(high["fy_n"] - low["fy_n"]) / step
-            out["aligning_stiffness_nm_per_rad"] = (high["mz_nm"] - low["mz_nm"]) / step
-        else:
-            out["camber_stiffness_n_per_rad"] = -(high["fy_n"] - low["fy_n"]) / (2 * CAMBER_STEP)
-        return out
+            return {
+                "cornering_stiffness_n_per_rad": -(high["fy_n"] - low["fy_n"]) / step,
+                "aligning_stiffness_nm_per_rad": (high["mz_nm"] - low["mz_nm"]) / step,
+            }
+        return {"camber_stiffness_n_per_rad": -(high["fy_n"] - low["fy_n"]) / (2 * CAMBER_STEP)}
 
 
 def cornering_curve(

@@ -507,7 +507,8 @@ def plate_vertical_brush(
     """The vertical plate stiffness on the brush tread: the load (1 - step) F, then (1 + step) F.
 
     The same rig as :func:`plate_longitudinal` (the rim held along x and in spin, the load
-    on the free vertical slide, ramps of half a cosine); the slope of the plate's normal
+    on the free vertical slide, ramps of half a cosine, the carcass's dampers the rig's:
+    :func:`~tyremjc.sim.roll_options.plate_tyre`); the slope of the plate's normal
     force against the axle's descent between the two holds (their last halves averaged).
     A second contact model beside :func:`tyremjc.sim.statics.load_deflection`'s MuJoCo
     contact: the brush samples follow the belt's curve between nodes, so the patch does
@@ -517,7 +518,7 @@ def plate_vertical_brush(
         (stiffness [N/m], axle descent from the unloaded radius at F (interpolated) [m]).
     """
     params = params or TyreParams()
-    tyre = (tyre or ROLL_TYRE).replace(rim=RimMount.ROLL, scene=Scene(ground=(Floor(),)))
+    tyre = plate_tyre(tyre or ROLL_TYRE).replace(rim=RimMount.ROLL, scene=Scene(ground=(Floor(),)))
     for name, value in (("load", load), ("step", step), ("ramp", ramp), ("hold", hold)):
         check_positive(name, value)
     model = _plate_model(params, tyre)

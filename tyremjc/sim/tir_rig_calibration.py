@@ -61,7 +61,6 @@ from tyremjc.sim import cornering
 from tyremjc.sim import cornering_sweep
 from tyremjc.sim import stiffness
 from tyremjc.sim import tir_compare
-from tyremjc.sim.roll_options import plate_tyre
 from tyremjc.sim.tir_calibration import Calibration
 from tyremjc.sim.tir_calibration import Check
 from tyremjc.sim.tir_calibration import Refused
@@ -148,6 +147,7 @@ class _TreadFit:
     """One tread stiffness fitted to one slip-rig quantity: what varies between the fits."""
 
     name: str  # the target's name
+    label: str  # its short name in the progress lines
     unit: str
     field: str  # the [tread] key fitted
     measure: Callable[..., float]  # (tyre, tir, *, m, duration, window, workers) -> value
@@ -175,7 +175,7 @@ def _fit_tread(
         return fit.measure(trial, tir, m=m, duration=duration, window=window, workers=workers)
 
     parameter = f"tread.{fit.field}"
-    label = f"{_LABELS[fit.name]} [{fit.unit}] by {parameter} [N/m^2]"
+    label = f"{fit.label} [{fit.unit}] by {parameter} [N/m^2]"
     root = _log_root(
         measure, fit.start, goal, STIFFNESS_BOUNDS, tolerance=tolerance, label=label,
         progress=progress,
@@ -188,9 +188,6 @@ def _fit_tread(
     return _with_tread(tyre, fit.field, root.value), target
 
 
-_LABELS = {"longitudinal_slip_stiffness_n": "Kxk", "cornering_stiffness_n_per_rad": "Kya"}
-
-
 def fit_slip_stiffness(
     tyre: TyreFile, tir: TirFile, goal: float, *, m: int, duration: float, window: float,
     workers: int | None = None, tolerance: float = 0.01,
@@ -200,6 +197,7 @@ def fit_slip_stiffness(
     step = tir_compare.SLIP_STEP
     fit = _TreadFit(
         name="longitudinal_slip_stiffness_n",
+        label="Kxk",
         unit="N",
         field="brush_tangential_stiffness",
         measure=measure_slip_stiffness,
@@ -227,8 +225,7 @@ def measure_cornering_stiffness(
     curve = cornering_sweep.cornering_curve(
         tyre.model_params(), options, slip_angles_deg=np.array([]), workers=workers
     )
-    low, high = curve.stiffness
-    c_fa = -(high["fy_n"] - low["fy_n"]) / (2 * cornering_sweep.ALPHA_STEP)
+    c_fa = curve.slopes()["cornering_stiffness_n_per_rad"]
     if not (math.isfinite(c_fa) and c_fa > 0):
         raise ImplausibleResultError(
             f"calibrate --rig: the rig's cornering stiffness is {c_fa!r} N/rad (not positive): "
@@ -251,6 +248,7 @@ def fit_cornering_stiffness(
     step = math.degrees(cornering_sweep.ALPHA_STEP)
     fit = _TreadFit(
         name="cornering_stiffness_n_per_rad",
+        label="Kya",
         unit="N/rad",
         field="brush_lateral_stiffness",
         measure=measure_cornering_stiffness,
@@ -431,7 +429,7 @@ def measure_vertical_plate(tyre: TyreFile, tir: TirFile, *, m: int) -> float:
     """
     options = tir_compare.rig_options(tyre, tir, m=m)
     value, _ = stiffness.plate_vertical_brush(
-        tyre.model_params(), load=options.load, tyre=plate_tyre(options.tyre)
+        tyre.model_params(), load=options.load, tyre=options.tyre
     )
     if not (math.isfinite(value) and value > 0):
         raise ImplausibleResultError(
@@ -476,23 +474,14 @@ def _optional(tir: TirFile, name: str) -> float | None:
         return None
 
 
-def _file_kxk(tir: TirFile) -> tuple[float | None, float | None, str]:
-    """(Kxk, rolling resistance, the reason when the MF does not evaluate) of the file."""
+def _file_targets(tir: TirFile) -> tuple[float | None, float | None, float | None, str]:
+    """(Kxk, rolling resistance, |Kya|, the reason when the MF does not evaluate) of the file."""
     try:
         tir_compare.check_file_side(tir, what="calibrate --rig")
     except ValueError as e:
-        return None, None, f"the file's Magic Formula does not evaluate: {e}"
+        return None, None, None, f"the file's Magic Formula does not evaluate: {e}"
     ss = steady_state(MagicFormula.from_tir(tir))
-    return ss.kxk_n, ss.rolling_resistance_n, ""
-
-
-def _file_kya(tir: TirFile) -> tuple[float | None, str]:
-    """(|Kya| at FNOMIN, the reason when the MF does not evaluate) of the file."""
-    try:
-        tir_compare.check_file_side(tir, what="calibrate --rig")
-    except ValueError as e:
-        return None, f"the file's Magic Formula does not evaluate: {e}"
-    return abs(steady_state(MagicFormula.from_tir(tir)).kya_n_per_rad), ""
+    return ss.kxk_n, ss.rolling_resistance_n, abs(ss.kya_n_per_rad), ""
 
 
 def lateral_plan(tir: TirFile) -> str:
@@ -511,10 +500,10 @@ def lateral_plan(tir: TirFile) -> str:
 
 def planned_targets(tir: TirFile, *, cornering: bool = False) -> tuple[str, ...]:
     """The targets ``--rig`` fits for this file, in order (``cornering``: --fit-cornering)."""
-    kxk, rolling, _ = _file_kxk(tir)
+    kxk, rolling, kya, _ = _file_targets(tir)
     out = ("longitudinal_slip_stiffness_n",) if kxk is not None else ()
     out = (*out, "rolling_resistance_n") if rolling is not None else out
-    out = (*out, "cornering_stiffness_n_per_rad") if cornering and kxk is not None else out
+    out = (*out, "cornering_stiffness_n_per_rad") if cornering and kya is not None else out
     return (*out, "lateral_stiffness_n_per_m") if not lateral_plan(tir) else out
 
 
@@ -564,7 +553,7 @@ def calibrate_rig(
     """
     start = time.perf_counter()
     tyre, targets = quick.tyre, []
-    kxk, rolling, why = _file_kxk(tir)
+    kxk, rolling, kya, why = _file_targets(tir)
     reasons = {"rolling_resistance_n": why}
     if rolling is None and not why:
         reasons["rolling_resistance_n"] = "not in the file (no rolling-resistance moment, QSY*)"
@@ -591,7 +580,6 @@ def calibrate_rig(
             )  # fmt: skip
     refused_kya = ()
     if cornering:
-        kya, why = _file_kya(tir)
         if kya is None:
             refused_kya = (Refused(name="cornering_stiffness_n_per_rad", tir=None, reason=why),)
         else:
