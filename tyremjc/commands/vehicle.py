@@ -272,14 +272,16 @@ def _flexible_options(args: argparse.Namespace, options):
         damping, sidewall = carcass_damping_from_args(args)
         tread = tread_from_args(args, tyre.tread)
         tyre = tyre.replace(tread=tread, damping=damping, sidewall_damping=sidewall)
-    duration = manoeuvre_duration(args.manoeuvre) + 0.3  # and each tyre's settle
     if args.manoeuvre == "cleat":  # its length from the cleat's place and the speed
         from tyremjc.model.vehicle import corner_geometry
         from tyremjc.sim import vehicle_cleat
 
         geometry = corner_geometry(options.vehicle, options.model)
         run = vehicle_cleat.CleatPass()
-        duration = vehicle_cleat.duration(geometry, run, args.speed_kmh / 3.6)[1] + 0.3
+        duration = vehicle_cleat.duration(geometry, run, args.speed_kmh / 3.6)[1]
+    else:
+        duration = manoeuvre_duration(args.manoeuvre)
+    duration += 0.3  # and each tyre's settle
     # The estimate's step cost is the in-plane tyre's; the 3-D tyre's step costs about 2.7
     # of it (BENCHMARKS.md: 0.37 of the 2-D model's speed), the rig's two C runs included.
     runs = 4.0 if args.manoeuvre == "cleat" else (4.0 + 1.0 / duration) / 0.37

@@ -266,7 +266,7 @@ def simulate(
 def _run(
     model: mujoco.MjModel,
     tyres,
-    settled: dict,
+    settled: list[dict] | None,
     options: CarOptions,
     speed: float,
     duration: float,
@@ -421,8 +421,8 @@ _DURATIONS = {
     "sine-steer": 5.0,
     "circle": 8.0,
     "brake": 6.0,
-    "cleat": 1.6,
-}  # fmt: skip (cleat: at 40 km/h; shorter faster)
+    "cleat": 1.6,  # the default pass at 40 km/h; a run's own: vehicle_cleat.duration
+}
 
 
 def manoeuvre_duration(manoeuvre: str) -> float:
@@ -466,7 +466,6 @@ def run_manoeuvre(
     options = options or CarOptions()
     series, cleat = _series(manoeuvre, options, speed, steer, frequency, record_every, cleat_pass)
     frames = series.pop("frames", None)
-    reference = options.single_track()
     vehicle = options.vehicle
     worst = float(np.max(np.abs(series["sideslip"])))
     slowed = manoeuvre != "brake" and series["speed"].min() < 0.5 * speed
@@ -490,19 +489,18 @@ def run_manoeuvre(
         "real_time_factor": float(series["t"][-1] / series["wall_s"]),
     }
     _manoeuvre_keys(result, manoeuvre, steer, values, vehicle)
-    if cleat is not None:  # the in-plane tyre: no cornering, no single-track reference
-        result["cleat"] = cleat
-    result["single_track"] = _reference(reference, manoeuvre, speed, frequency)
+    names = ["t", "steer", "speed", "yaw_rate", "lateral_acceleration", "sideslip"]
     result["vehicle"] = _vehicle_keys(options, speed)
-    result["tyre"] = "point-brush" if options.tyres == "point" else "flexible-3d"
-    if cleat is not None:
-        result["tyre"], result["single_track"] = "flexible-2d", None
+    if cleat is None:
+        result["single_track"] = _reference(options.single_track(), manoeuvre, speed, frequency)
+        result["tyre"] = "point-brush" if options.tyres == "point" else "flexible-3d"
+    else:  # the in-plane tyre: no cornering, no single-track reference
+        result["cleat"] = cleat
+        result["single_track"], result["tyre"] = None, "flexible-2d"
         for key in ("front_cornering_stiffness_n_per_rad", "rear_cornering_stiffness_n_per_rad"):
             result["vehicle"][key] = None
-    names = ("t", "steer", "speed", "yaw_rate", "lateral_acceleration", "sideslip")
+        names.append("loads")
     result["series"] = {k: np.asarray(series[k]).tolist() for k in names}
-    if cleat is not None:
-        result["series"]["loads"] = np.asarray(series["loads"]).tolist()
     if frames is not None:
         result["frames"] = frames
     return result
