@@ -168,14 +168,19 @@ def test_calibrate_rig_fits_the_slip_stiffness_and_cornering_remeasures_it(tmp_p
     fx = json.loads(capsys.readouterr().out)["fx_n"][0]
     kxk = (fx[1] - fx[0]) / 0.01
     assert abs(kxk / kxk_file - 1) < 0.01
-    assert kxk == pytest.approx(target["model"], rel=1e-6)
+    # The fit measured Kxk with the tread across still isotropic; the written file has it
+    # fitted (0.65 of it), and the automatic step, whose bound holds the tread's lateral
+    # stiffness, differs: measured 3.2e-5 (1e-6 before the bound had the tread).
+    assert kxk == pytest.approx(target["model"], rel=1e-4)
     # `tyremjc roll` on the written file (its [rubber] dampers) re-measures the resistance.
     roll = ["roll", "--dims", "3", "--params", str(out), "-m", "64", "--pretension"]
     roll += ["equilibrium", "--load-n", "4000", "--speed-kmh", repr(speed_kmh), "--json"]
     assert cli.main([*roll, "--duration", "0.6", "--window", "0.3"]) == 0  # --roll-duration
     rr = json.loads(capsys.readouterr().out)["rolling_resistance_n"]
     assert abs(rr / rr_file - 1) < 0.01
-    assert rr == pytest.approx(rolling["model"], rel=1e-6)
+    # Measured on the isotropic tread, re-run with the tread across fitted: the step differs
+    # as for Kxk above, measured -3.0e-4 (1e-6 before).
+    assert rr == pytest.approx(rolling["model"], rel=1e-3)
     # `tyremjc cornering` on the written file re-measures the fitted cornering stiffness.
     corner = ["cornering", "--slip-angles-deg=1", "--params", str(out), "-m", "64"]
     corner += ["--pretension", "equilibrium", "--load-n", "4000"]

@@ -233,3 +233,38 @@ def test_point_lateral_stiffness_is_the_rings_greens_function(params):
     u = np.linalg.solve(k[np.ix_(out, out)], force)
     ring = out_of_plane_ring.point_lateral_stiffness(params)
     assert 1.0 / u[2 * bottom] == pytest.approx(ring, rel=8e-4)
+
+
+def test_the_automatic_step_holds_a_stiff_twist_under_the_tread():
+    """A stiff twist on the loaded plate (the tests' synthetic MF-Swift file, EI_y 190 N m^2,
+    k_phi 3.45e5 N m/rad per m, as calibrate --rig's saturated twist can be): with the
+    brush tread's explicit twist stiffness in the out-of-plane step's bound the plate's C_Fy
+    is the half step's to 1.5e-4 (measured 5.8e-5); without it (the step 2.387e-4 s) the
+    plate read 142.7 against 156.4 kN/m, its F_z ringing at 17 N RMS (4 N at rest)."""
+    from tests.theory.test_tir import SYNTHETIC_62
+    from tyremjc.model import out_of_plane
+    from tyremjc.model import spectrum
+    from tyremjc.sim import cornering
+    from tyremjc.sim import tir_compare
+    from tyremjc.sim.tir_calibration import calibrate_from_tir
+    from tyremjc.theory.tir import parse_tir
+
+    tir = parse_tir(SYNTHETIC_62)
+    tyre = calibrate_from_tir(tir).tyre
+    stiff = tyre.params.replace(lateral_bending_stiffness=190.0, twist_sidewall_stiffness=3.45e5)
+    tyre = dataclasses.replace(tyre, params=stiff)
+    options = tir_compare.rig_options(tyre, tir, m=64)
+    params = tyre.model_params()
+    auto = spectrum.timestep(params, options.tyre)
+    # The tread's twist stiffness per length, by hand: k_r mean(eta^2), rows at -b/3, 0, b/3.
+    eta = params.width / 3
+    twist = out_of_plane.tread_stiffness_per_length(params, options.tyre)["twist"]
+    assert twist == pytest.approx(options.tyre.tread.brush_radial_stiffness * 2 * eta**2 / 3)
+    assert auto < 2.3e-4
+    c_y = cornering.plate_lateral_stiffness(params, options)
+    halved = options.replace(tyre=options.tyre.replace(timestep=0.5 * auto))
+    c_half = cornering.plate_lateral_stiffness(params, halved)
+    assert c_y["lateral_stiffness_n_per_m"] == pytest.approx(
+        c_half["lateral_stiffness_n_per_m"], rel=1.5e-4
+    )
+    assert c_y["fz_rms_n"] < 5.0 and c_half["fz_rms_n"] < 5.0
