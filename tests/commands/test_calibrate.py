@@ -191,6 +191,43 @@ def test_calibrate_rig_fits_the_slip_stiffness_and_cornering_remeasures_it(tmp_p
     assert c_fa == pytest.approx(across["model"], rel=1e-6)
 
 
+def test_calibrate_rig_remeasures_the_slip_targets_after_the_bending_fit(tmp_path, capsys):
+    """ExternData's MF 6.1 file with an MF-Swift [STRUCTURAL] section appended (TNO's values
+    for the same 205/60R15): Kxk and the rolling resistance fitted, then LATERAL_STIFFNESS
+    by EI_y; the two slip-rig targets are reported as measured on the written tyre, which
+    `tyremjc cornering` and `tyremjc roll` on the written file give again (1e-6)."""
+    text = MF61.read_text() + (
+        "\n[STRUCTURAL]\nLATERAL_STIFFNESS = 157632.5\nFREQ_LAT = 41.47\nFREQ_YAW = 53.46\n"
+    )
+    tir = tmp_path / "mf61_structural.tir"
+    tir.write_text(text)
+    out = tmp_path / "tyre.toml"
+    argv = ["calibrate", "--tir", str(tir), "--out", str(out), "--rig", *RIG_SHORT]
+    assert cli.main([*argv, "--roll-duration", "0.6", "--json"]) == 0
+    captured = capsys.readouterr()
+    kxk, rolling, lateral = json.loads(captured.out)["targets"][-3:]
+    assert lateral["parameter"] == "out_of_plane.lateral_bending_stiffness"
+    assert abs(lateral["residual"]) < 0.01
+    assert "Kxk of the final tyre (after EI_y)" in captured.err
+    # Measured: EI_y 498.3 N m^2 in 2 evaluations (+0.03 %); then Kxk -0.46 % and the
+    # rolling resistance +0.16 % on the written tyre (-0.17 % and +0.07 % before EI_y).
+    for t in (kxk, rolling):
+        assert "re-measured after the lateral plate's EI_y fit" in t["method"]
+        assert t["residual"] == pytest.approx(t["model"] / t["tir"] - 1, rel=1e-12)
+        assert abs(t["residual"]) < 0.015
+    speed_kmh = 16.7 * 3.6  # LONGVL
+    corner = ["cornering", "--slip-angles-deg=0", "--slips=-0.005,0.005", "--params", str(out)]
+    corner += ["-m", "64", "--pretension", "equilibrium", "--load-n", "4000"]
+    assert cli.main([*corner, "--speed-kmh", repr(speed_kmh), *RIG_SHORT, "--json"]) == 0
+    fx = json.loads(capsys.readouterr().out)["fx_n"][0]
+    assert (fx[1] - fx[0]) / 0.01 == pytest.approx(kxk["model"], rel=1e-6)
+    roll = ["roll", "--dims", "3", "--params", str(out), "-m", "64", "--pretension"]
+    roll += ["equilibrium", "--load-n", "4000", "--speed-kmh", repr(speed_kmh), "--json"]
+    assert cli.main([*roll, "--duration", "0.6", "--window", "0.3"]) == 0
+    rr = json.loads(capsys.readouterr().out)["rolling_resistance_n"]
+    assert rr == pytest.approx(rolling["model"], rel=1e-6)
+
+
 def test_calibrate_rig_refusals(tmp_path, capsys):
     """Above --max-minutes: refused with the estimate before any rig run, no file; m < 64."""
     out = tmp_path / "tyre.toml"
@@ -205,17 +242,74 @@ def test_calibrate_rig_refusals(tmp_path, capsys):
     assert ">= 64" in capsys.readouterr().err and not out.exists()
     assert cli.main(["calibrate", "--tir", str(MF61), "--out", str(out), "--fit-cornering"]) == 2
     assert "--fit-cornering needs --rig" in capsys.readouterr().err and not out.exists()
-    # The synthetic MF 6.2 file has FREQ_LAT: k_w is the mode's, LATERAL_STIFFNESS refused
-    # (naming it), and no Fx coefficients: Kxk refused (naming them); no rig work at all.
+    assert cli.main(["calibrate", "--tir", str(MF61), "--out", str(out), "--keep-bending"]) == 2
+    assert "--keep-bending needs --rig" in capsys.readouterr().err and not out.exists()
+    # The synthetic MF 6.2 file has FREQ_LAT and FREQ_YAW: with --keep-bending k_w and
+    # k_phi are the modes' and LATERAL_STIFFNESS is refused (naming them and the flag), and
+    # no Fx coefficients: Kxk refused (naming them); no rig work at all.
     tir = tmp_path / "t62.tir"
     tir.write_text(SYNTHETIC_62)
-    argv = ["calibrate", "--tir", str(tir), "--out", str(out), "--rig", "--json"]
-    assert cli.main(argv) == 0
+    argv = ["calibrate", "--tir", str(tir), "--out", str(out), "--rig", "--keep-bending"]
+    assert cli.main([*argv, "--json"]) == 0
     captured = capsys.readouterr()
     refused = {r["name"]: r["reason"] for r in json.loads(captured.out)["refused"]}
     assert "FREQ_LAT" in refused["lateral_stiffness_n_per_m"]
+    assert "--keep-bending" in refused["lateral_stiffness_n_per_m"]
     assert "PCX1" in refused["longitudinal_slip_stiffness_n"]
     assert "nothing to fit" in captured.err and "evaluation 1" not in captured.err
+
+
+def test_calibrate_rig_fits_the_lateral_stiffness_by_the_belts_bending(tmp_path, capsys):
+    """--rig on the synthetic MF 6.2 file (TNO's [STRUCTURAL] numbers, the default
+    tread): EI_y fitted to LATERAL_STIFFNESS on compare's lateral plate (m = 64) with k_w
+    and k_phi fitted to FREQ_LAT and FREQ_YAW again at each EI_y; the plate re-run on the
+    written file gives the fitted stiffness, and MuJoCo's own linearisation of the written
+    tyre gives the modes the report states, FREQ_YAW short of the file's where the report
+    says so."""
+    from tyremjc.sim import tir_rig_lateral
+    from tyremjc.theory.tir import read_tir
+
+    tir = tmp_path / "t62.tir"
+    tir.write_text(SYNTHETIC_62)
+    out = tmp_path / "tyre.toml"
+    argv = ["calibrate", "--tir", str(tir), "--out", str(out), "--rig", "--workers", "1"]
+    assert cli.main([*argv, "--json"]) == 0
+    captured = capsys.readouterr()
+    report = json.loads(captured.out)
+    targets = {t["name"]: t for t in report["targets"]}
+    target = report["targets"][-1]
+    assert target["name"] == "lateral_stiffness_n_per_m"
+    assert target["parameter"] == "out_of_plane.lateral_bending_stiffness"
+    # Measured: 3 evaluations (EI_y 9435 -> 169.7 -> 212.8 N m^2, +0.30 %). Before the
+    # step's bound had the tread's twist stiffness, the third fell into a false dip of the
+    # plate (-14 %: the step just past the stiffened twist's limit) and 8 did not converge.
+    assert target["tir"] == 157632.5 and abs(target["residual"]) < 0.01
+    assert target["evaluations"] <= 4 and not target["on_bound"]
+    assert "LATERAL_STIFFNESS (plate)" in captured.err
+    assert "by out_of_plane.lateral_bending_stiffness" in captured.err
+    tyre = load_tyre_file(out)
+    oop = tyre.params.out_of_plane
+    assert oop.lateral_bending_stiffness == target["value"]
+    assert oop.lateral_sidewall_stiffness == targets["freq_lat_hz"]["value"]
+    assert oop.twist_sidewall_stiffness == targets["freq_yaw_hz"]["value"]
+    read = read_tir(tir)
+    c_y = tir_rig_lateral.measure_lateral_plate(tyre, read, m=64)
+    assert c_y == pytest.approx(target["model"], rel=1e-6)
+    # The modes of the written tyre from MuJoCo's linearisation (m = 64, inverse method)
+    # against the report's ring values (measured at Table 1: 2e-10 and 3e-5, the test of
+    # the calibration model above).
+    argv = ["modes", "--dims", "3", "-m", "64", "--method", "inverse", "--params", str(out)]
+    assert cli.main([*argv, "--pretension", "equilibrium", "--json"]) == 0
+    modes = json.loads(capsys.readouterr().out)["modes"]
+
+    def first(n: int) -> float:
+        return next(x["freq_hz"] for x in modes if x["n"] == n and x["group"] == "lateral")
+
+    assert abs(first(0) / targets["freq_lat_hz"]["model"] - 1) < 1e-6
+    assert abs(first(1) / targets["freq_yaw_hz"]["model"] - 1) < 1e-3
+    yaw = targets["freq_yaw_hz"]
+    assert yaw["on_bound"] == (yaw["residual"] < -1e-6)
+    assert yaw["residual"] == pytest.approx(yaw["model"] / 53.46 - 1, rel=1e-12)
 
 
 def test_calibrate_rig_fits_the_lateral_plate_stiffness(tmp_path, capsys):

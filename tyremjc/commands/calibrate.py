@@ -5,13 +5,15 @@ Geometry, pressure, belt mass, FREQ_WINDUP, VERTICAL_STIFFNESS, FREQ_LAT and FRE
 reason. ``--rig`` adds the longitudinal slip stiffness Kxk at FNOMIN, fitted by the tread's
 bristle stiffness on compare's cornering rig, the rolling resistance at LONGVL by the
 carcass's dampers (one factor on ``[rubber]`` sidewall_damping and belt_damping), and
-LATERAL_STIFFNESS by k_w on the lateral plate where the file has no FREQ_LAT / FREQ_YAW
-(:mod:`tyremjc.sim.tir_rig_calibration`), after an estimate on stderr (refused above
-``--max-minutes``) and with a progress line per rig evaluation; the other plate stiffnesses
-stay refused with the reason; ``--fit-cornering`` adds the cornering stiffness Kya by the
-tread across (then no longer a prediction). Each target's residual, what sits on a bound
-and the wall time are reported; the calibrated tyre is written as a tyre file (``--out``,
-atomically).
+LATERAL_STIFFNESS on the lateral plate: by k_w where the file has no FREQ_LAT / FREQ_YAW,
+and where it has them by the belt's lateral bending stiffness EI_y (k_w and k_phi refitted
+to the modes at each EI_y; ``--keep-bending`` keeps EI_y and refuses the target there)
+(:mod:`tyremjc.sim.tir_rig_calibration`, :mod:`tyremjc.sim.tir_rig_lateral`), after an
+estimate on stderr (refused above ``--max-minutes``) and with a progress line per rig
+evaluation; the other plate stiffnesses stay refused with the reason; ``--fit-cornering``
+adds the cornering stiffness Kya by the tread across (then no longer a prediction). Each
+target's residual, what sits on a bound and the wall time are reported; the calibrated tyre
+is written as a tyre file (``--out``, atomically).
 """
 
 from __future__ import annotations
@@ -42,9 +44,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "(k_phi), with the analytical rings (well under a second). --rig adds the "
         "longitudinal slip stiffness at FNOMIN (the tread's bristle stiffness, on the "
         "cornering rig), the rolling resistance at LONGVL (the carcass's dampers) and "
-        "LATERAL_STIFFNESS (k_w on the lateral plate, where the file has no FREQ_LAT / "
-        "FREQ_YAW): tens of seconds at m = 64; the other plates are refused with the "
-        "reason. docs/calibration.md.",
+        "LATERAL_STIFFNESS on the lateral plate (the belt's lateral bending stiffness EI_y "
+        "where the file has FREQ_LAT / FREQ_YAW, k_w where it has neither): tens of "
+        "seconds at m = 64; the other plates are refused with the reason. "
+        "docs/calibration.md.",
     )
     p.add_argument("--tir", metavar="FILE", required=True, help="the .tir property file")
     p.add_argument("--out", metavar="FILE", required=True, help="the tyre file to write (.toml)")
@@ -62,8 +65,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="also fit the rig targets: the slip stiffness Kxk at FNOMIN by the tread's "
         "brush_tangential_stiffness (the cornering rig at alpha = 0, kappa = -+0.005), "
-        "LATERAL_STIFFNESS by k_w (the lateral plate; without FREQ_LAT / FREQ_YAW); m >= 64, "
-        "tens of seconds",
+        "the rolling resistance at LONGVL by the carcass's dampers, LATERAL_STIFFNESS on "
+        "the lateral plate (by EI_y, or by k_w without FREQ_LAT / FREQ_YAW); m >= 64, tens "
+        "of seconds",
+    )
+    p.add_argument(
+        "--keep-bending",
+        action="store_true",
+        help="with --rig: keep the belt's default lateral bending stiffness EI_y = E d b^3 / "
+        "12 and the modes' k_w, k_phi; LATERAL_STIFFNESS is then refused where the file has "
+        "FREQ_LAT / FREQ_YAW (the fit of EI_y can leave FREQ_YAW short, reported: "
+        "docs/calibration.md)",
     )
     p.add_argument(
         "--fit-cornering",
@@ -106,6 +118,8 @@ def run(args: argparse.Namespace) -> int:
     validate_m(args.m)
     if args.fit_cornering and not args.rig:
         raise ValueError("--fit-cornering needs --rig (it fits on the cornering rig).")
+    if args.keep_bending and not args.rig:
+        raise ValueError("--keep-bending needs --rig (EI_y is fitted on the lateral plate).")
     if args.rig:
         _check_rig_args(args)
     tir = read_tir(args.tir)
@@ -171,9 +185,9 @@ def _rig(quick, tir, args: argparse.Namespace):
     )
     params = quick.tyre.model_params()
     _guard.check_rig_inputs(params, options.tyre)
-    cornering = args.fit_cornering
+    cornering, bending = args.fit_cornering, not args.keep_bending
     per_evaluation = rig.evaluation_runs(
-        tir, args.duration, args.roll_duration, cornering=cornering
+        tir, args.duration, args.roll_duration, cornering=cornering, bending=bending
     )
     most = rig.MAX_EVALUATIONS * per_evaluation
     advice = "a shorter --duration, --max-minutes"
@@ -198,7 +212,8 @@ def _rig(quick, tir, args: argparse.Namespace):
         "lateral_stiffness_n_per_m": "LATERAL_STIFFNESS (plate)",
         "cornering_stiffness_n_per_rad": "Kya (the tread across, --fit-cornering)",
     }
-    planned = [names[t] for t in rig.planned_targets(tir, cornering=cornering)]
+    planned = rig.planned_targets(tir, cornering=cornering, bending=bending)
+    planned = [names[t] for t in planned]
     print(
         f"tyremjc: note: calibrate --rig: {', '.join(planned) or 'nothing to fit'} at "
         f"{options.load:g} N, {options.speed * 3.6:.4g} km/h (3-D belt): {work}, typically 3 "
@@ -218,5 +233,6 @@ def _rig(quick, tir, args: argparse.Namespace):
         roll_duration=args.roll_duration,
         workers=args.workers,
         cornering=cornering,
+        bending=bending,
         progress=progress,
     )

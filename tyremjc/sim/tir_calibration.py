@@ -46,6 +46,7 @@ from tyremjc.theory.tir import TirKeyError
 from tyremjc.theory.tyre_size import BELT_WIDTH_FRACTION
 
 __all__ = [
+    "OUT_OF_PLANE_BOUNDS",
     "Calibration",
     "Check",
     "Refused",
@@ -67,6 +68,11 @@ RIG_TARGETS = {
     "calibration",
 }
 _TOL = 1e-10
+#: The bounds of the out-of-plane sidewall's fit: k_w [N/m^2] and k_phi [N m/rad per m].
+OUT_OF_PLANE_BOUNDS = {
+    "lateral_sidewall_stiffness": (1e2, 1e9),
+    "twist_sidewall_stiffness": (1e0, 1e8),
+}
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -289,7 +295,7 @@ def fit_out_of_plane_modes(
         The tyre with the two stiffnesses, and for each fitted one whether it sits on its
         bound (k_w in [1e2, 1e9] N/m^2, k_phi in [1, 1e8] N m/rad per m).
     """
-    bounds = {"lateral_sidewall_stiffness": (1e2, 1e9), "twist_sidewall_stiffness": (1e0, 1e8)}
+    bounds = OUT_OF_PLANE_BOUNDS
     goals = {"lateral_sidewall_stiffness": ("freq_lat_hz", f_lat)}
     goals["twist_sidewall_stiffness"] = ("freq_yaw_hz", f_yaw)
     flags = {}

@@ -15,11 +15,14 @@ and rubber):
   log(Kxk / file): a first step as if Kxk were proportional to the stiffness (the brush on
   a rigid carcass), then secants, kept inside the bracket once there is one, until the
   residual is below ``tolerance``;
-* LATERAL_STIFFNESS ([STRUCTURAL]) by the lateral sidewall stiffness k_w, on compare's
-  lateral plate at FNOMIN (:func:`tyremjc.sim.cornering.plate_lateral_stiffness`: the
-  tread's bristles, as fitted above, in series), the same root find; only where the file
-  has neither FREQ_LAT nor FREQ_YAW (:func:`lateral_plan`): the quick calibration fits k_w
-  (and k_phi with it) to those modes, and one k_w does not meet both.
+* LATERAL_STIFFNESS ([STRUCTURAL]) on compare's lateral plate at FNOMIN (the tread's
+  bristles, as fitted above, in series; :mod:`tyremjc.sim.tir_rig_lateral`): by k_w where
+  the file has neither FREQ_LAT nor FREQ_YAW; where it has them (k_w and k_phi are the
+  modes'), by the belt's lateral bending stiffness EI_y, k_w and k_phi fitted to the modes
+  again at each EI_y (``bending=False``, ``--keep-bending``: refused there). After the
+  rolling resistance (the last fit: the plate is quasi-static, the dampers do not move it);
+  after an EI_y fit the slip-rig targets are measured again on the tyre it leaves (the
+  belt moves them a little) and reported as measured.
 
 * the rolling resistance at LONGVL and FNOMIN (the Magic Formula's My over the unloaded
   radius, :func:`~tyremjc.theory.magic_formula.steady_state`) by the carcass's dampers,
@@ -64,6 +67,11 @@ from tyremjc.sim import tir_compare
 from tyremjc.sim.tir_calibration import Calibration
 from tyremjc.sim.tir_calibration import Check
 from tyremjc.sim.tir_calibration import Refused
+from tyremjc.sim.tir_rig_lateral import fit_lateral_bending
+from tyremjc.sim.tir_rig_lateral import fit_lateral_stiffness
+from tyremjc.sim.tir_rig_lateral import lateral_lever
+from tyremjc.sim.tir_rig_lateral import lateral_plan
+from tyremjc.sim.tir_rig_lateral import refitted_modes
 from tyremjc.sim.tir_rig_root import MAX_EVALUATIONS
 from tyremjc.sim.tir_rig_root import RigTarget
 from tyremjc.sim.tir_rig_root import log_root as _log_root
@@ -81,6 +89,7 @@ __all__ = [
     "calibrate_rig",
     "evaluation_runs",
     "fit_cornering_stiffness",
+    "fit_lateral_bending",
     "fit_lateral_stiffness",
     "fit_rolling_resistance",
     "fit_slip_stiffness",
@@ -97,11 +106,8 @@ __all__ = [
 RUNS_PER_EVALUATION = 3
 #: The bristle stiffness's bounds [N/m^2].
 STIFFNESS_BOUNDS = (1e5, 1e10)
-KW_PARAMETER = "out_of_plane.lateral_sidewall_stiffness"
 #: Rig runs of one Kya evaluation (``cornering=True``): alpha = -+0.1 deg [-].
 KYA_RUNS_PER_EVALUATION = 2
-#: k_w's bounds, the quick calibration's [N/m^2].
-KW_BOUNDS = (1e2, 1e9)
 RR_PARAMETER = "rubber.sidewall_damping"
 #: Simulated time and window of a rolling-resistance run [s]: with the carcass's dampers
 #: near a passenger tyre's loss (0.145 of the defaults for ExternData's 205/60R15) the
@@ -261,46 +267,6 @@ def fit_cornering_stiffness(
         tyre, tir, goal, fit, m=m, duration=duration, window=window, workers=workers,
         tolerance=tolerance, progress=progress,
     )  # fmt: skip
-
-
-def _with_kw(tyre: TyreFile, k_w: float) -> TyreFile:
-    return dataclasses.replace(tyre, params=tyre.params.replace(lateral_sidewall_stiffness=k_w))
-
-
-def fit_lateral_stiffness(
-    tyre: TyreFile,
-    tir: TirFile,
-    goal: float,
-    *,
-    m: int,
-    tolerance: float = 0.01,
-    progress: Callable[[str], None] | None = None,
-) -> tuple[TyreFile, RigTarget]:
-    """Fits k_w to the file's LATERAL_STIFFNESS on compare's lateral plate at FNOMIN."""
-
-    def measure(k_w: float) -> float:
-        trial = _with_kw(tyre, k_w)
-        options = tir_compare.rig_options(trial, tir, m=m)
-        c_y = cornering.plate_lateral_stiffness(trial.model_params(), options)
-        value = c_y["lateral_stiffness_n_per_m"]
-        if not (math.isfinite(value) and value > 0):
-            raise ImplausibleResultError(
-                f"calibrate --rig: the lateral plate stiffness is {value!r} N/m (not positive)."
-            )
-        return value
-
-    label = f"LATERAL_STIFFNESS [N/m] by {KW_PARAMETER} [N/m^2]"
-    start = tyre.params.out_of_plane.lateral_sidewall_stiffness
-    root = _log_root(
-        measure, start, goal, KW_BOUNDS, tolerance=tolerance, label=label, progress=progress
-    )
-    method = (
-        "plate moved sideways under FNOMIN, the tread's bristles in series "
-        f"(tyremjc.sim.cornering.plate_lateral_stiffness, compare's), 3-D belt, m = {m}; "
-        f"tolerance {tolerance:g}"
-    )
-    target = _rig_target("lateral_stiffness_n_per_m", "N/m", goal, root, KW_PARAMETER, method)
-    return _with_kw(tyre, root.value), target
 
 
 def _with_loss(tyre: TyreFile, factor: float, base: TyreFile) -> TyreFile:
@@ -484,34 +450,31 @@ def _file_targets(tir: TirFile) -> tuple[float | None, float | None, float | Non
     return ss.kxk_n, ss.rolling_resistance_n, abs(ss.kya_n_per_rad), ""
 
 
-def lateral_plan(tir: TirFile) -> str:
-    """Why LATERAL_STIFFNESS is not fitted on the plate, or "" when it is."""
-    if _optional(tir, "lateral_stiffness_n_per_m") is None:
-        return "not in the file (needs [STRUCTURAL] LATERAL_STIFFNESS)"
-    taken = [k for k in ("freq_lat_hz", "freq_yaw_hz") if _optional(tir, k) is not None]
-    if taken:
-        names = " and ".join(k.removesuffix("_hz").upper() for k in taken)
-        return (
-            f"k_w, the parameter it would fit, is the quick calibration's for {names} (the "
-            "out-of-plane modes); one k_w does not meet both"
-        )
-    return ""
+def planned_targets(
+    tir: TirFile, *, cornering: bool = False, bending: bool = True
+) -> tuple[str, ...]:
+    """The targets ``--rig`` fits for this file, in order.
 
-
-def planned_targets(tir: TirFile, *, cornering: bool = False) -> tuple[str, ...]:
-    """The targets ``--rig`` fits for this file, in order (``cornering``: --fit-cornering)."""
+    ``cornering``: --fit-cornering; ``bending``: EI_y may fit LATERAL_STIFFNESS (not
+    --keep-bending).
+    """
     kxk, rolling, kya, _ = _file_targets(tir)
     out = ("longitudinal_slip_stiffness_n",) if kxk is not None else ()
     out = (*out, "rolling_resistance_n") if rolling is not None else out
     out = (*out, "cornering_stiffness_n_per_rad") if cornering and kya is not None else out
-    return (*out, "lateral_stiffness_n_per_m") if not lateral_plan(tir) else out
+    return (*out, "lateral_stiffness_n_per_m") if lateral_lever(tir, bending=bending) else out
 
 
 def evaluation_runs(
-    tir: TirFile, duration: float, roll_duration: float = RR_DURATION, *, cornering: bool = False
+    tir: TirFile,
+    duration: float,
+    roll_duration: float = RR_DURATION,
+    *,
+    cornering: bool = False,
+    bending: bool = True,
 ) -> float:
     """Rig runs of ``duration`` that one evaluation of every planned target takes [-]."""
-    planned = planned_targets(tir, cornering=cornering)
+    planned = planned_targets(tir, cornering=cornering, bending=bending)
     runs = RUNS_PER_EVALUATION if "longitudinal_slip_stiffness_n" in planned else 0.0
     runs += KYA_RUNS_PER_EVALUATION if "cornering_stiffness_n_per_rad" in planned else 0.0
     runs += roll_duration / duration if "rolling_resistance_n" in planned else 0.0
@@ -530,6 +493,7 @@ def calibrate_rig(
     workers: int | None = None,
     tolerance: float = 0.01,
     cornering: bool = False,
+    bending: bool = True,
     progress: Callable[[str], None] | None = None,
 ) -> Calibration:
     """Adds the rig targets to the quick calibration (the module docstring).
@@ -546,6 +510,8 @@ def calibrate_rig(
         cornering: Also fit the tread across to the file's cornering stiffness
             (:func:`fit_cornering_stiffness`; ``--fit-cornering``), after Kxk and the
             rolling resistance and before the lateral plate (whose bristles it sets).
+        bending: Fit LATERAL_STIFFNESS by the belt's lateral bending stiffness where the
+            file has FREQ_LAT or FREQ_YAW (``--keep-bending``: False, refused there).
         progress: Called with a line per evaluation.
 
     Returns:
@@ -585,18 +551,27 @@ def calibrate_rig(
         else:
             tyre, target = fit_cornering_stiffness(tyre, tir, kya, **slip_rig)
             targets.append(target)
-    reasons["lateral_stiffness_n_per_m"] = lateral_plan(tir)
-    if not reasons["lateral_stiffness_n_per_m"]:
+    reasons["lateral_stiffness_n_per_m"] = lateral_plan(tir, bending=bending)
+    quick_targets = quick.targets
+    lever = lateral_lever(tir, bending=bending)
+    if lever:
         goal = tir.lateral_stiffness_n_per_m
-        tyre, target = fit_lateral_stiffness(
-            tyre, tir, goal, m=quick.m, tolerance=tolerance, progress=progress
-        )
+        if lever == "k_w":
+            tyre, target = fit_lateral_stiffness(
+                tyre, tir, goal, m=quick.m, tolerance=tolerance, progress=progress
+            )
+        else:
+            tyre, target, flags = fit_lateral_bending(
+                tyre, tir, goal, m=quick.m, tolerance=tolerance, progress=progress
+            )
+            quick_targets = refitted_modes(quick_targets, tyre, flags)
+            targets = _remeasured(tyre, tir, targets, slip_rig, roll_duration)
         targets.append(target)
     check = vertical_check(tyre, tir, m=quick.m, progress=progress)
     return dataclasses.replace(
         quick,
         tyre=tyre,
-        targets=(*quick.targets, *targets),
+        targets=(*quick_targets, *targets),
         refused=(
             *_refused(quick.refused, {t.name for t in targets}, reasons, rolling),
             *refused_kya,
@@ -610,6 +585,48 @@ def calibrate_rig(
         },
         checks=() if check is None else (check,),
     )
+
+
+def _remeasured(
+    tyre: TyreFile, tir: TirFile, targets: list[RigTarget], slip_rig: dict, roll_duration: float
+) -> list[RigTarget]:
+    """The slip-rig targets fitted before the plate measured again on the tyre it leaves.
+
+    The belt's lateral bending stiffness (and the twist with it) moves Kxk, the rolling
+    resistance and the cornering stiffness a little (TNO's 205/60R15: -0.07 %, -0.5 %), and
+    the automatic step with them: the report is of the written tyre.
+    """
+    progress = slip_rig["progress"]
+    rig = {k: slip_rig[k] for k in ("m", "duration", "window", "workers")}
+    measures = {
+        "longitudinal_slip_stiffness_n": ("Kxk", "N", lambda: measure_slip_stiffness(
+            tyre, tir, **rig)),
+        "rolling_resistance_n": ("rolling resistance", "N", lambda: measure_rolling_resistance(
+            tyre, tir, m=rig["m"], duration=roll_duration)),
+        "cornering_stiffness_n_per_rad": ("Kya", "N/rad", lambda: measure_cornering_stiffness(
+            tyre, tir, **rig)),
+    }  # fmt: skip
+    out = []
+    for t in targets:
+        if t.name in measures:
+            label, unit, measure = measures[t.name]
+            t0 = time.perf_counter()
+            model = measure()
+            if progress is not None:
+                progress(
+                    f"tyremjc: calibrate --rig: {label} of the final tyre (after EI_y): "
+                    f"{model:.6g} {unit} (file {t.tir:.6g}, {model / t.tir - 1:+.2%}), "
+                    f"{time.perf_counter() - t0:.1f} s"
+                )
+            t = dataclasses.replace(
+                t,
+                model=model,
+                residual=model / t.tir - 1.0,
+                method=t.method + "; model: re-measured after the lateral plate's EI_y fit",
+                wall_time_s=t.wall_time_s + time.perf_counter() - t0,
+            )
+        out.append(t)
+    return out
 
 
 def _refused(

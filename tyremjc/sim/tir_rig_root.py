@@ -1,10 +1,11 @@
 """The root find of ``calibrate --rig`` (:mod:`tyremjc.sim.tir_rig_calibration`).
 
 Each rig target is one parameter moved until one rig measurement meets the file's value:
-secants on log(parameter) against log(model / file), a slope-1 first step (as if the
-measurement were proportional to the parameter), kept inside the bracket once there is one
-and inside the parameter's bounds; stopped at the tolerance, after :data:`MAX_EVALUATIONS`,
-or pinned on a bound (reported). :class:`RigTarget` is the report of one target.
+secants on log(parameter) against log(model / file), a first step of slope 1 (as if the
+measurement were proportional to the parameter) or of the caller's measured slope, kept
+inside the bracket once there is one and inside the parameter's bounds; stopped at the
+tolerance, after :data:`MAX_EVALUATIONS`, or pinned on a bound (reported).
+:class:`RigTarget` is the report of one target.
 """
 
 from __future__ import annotations
@@ -37,13 +38,15 @@ class RigTarget(Target):
     history: tuple[tuple[float, float], ...]
 
 
-def next_x(points: list[tuple[float, float]], low: float, high: float) -> float:
-    """The next log-stiffness (secant; a slope-1 step after the first point).
+def next_x(
+    points: list[tuple[float, float]], low: float, high: float, first_slope: float = 1.0
+) -> float:
+    """The next log-parameter (secant; a ``first_slope`` step after the first point).
 
     Inside the bracket when one is known (else its middle), and inside the bounds.
     """
     x1, y1 = points[-1]
-    slope = 1.0
+    slope = first_slope
     if len(points) > 1:
         x0, y0 = points[-2]
         if x1 != x0 and (y1 - y0) / (x1 - x0) > 0:
@@ -80,11 +83,14 @@ def log_root(
     tolerance: float,
     label: str,
     progress: Callable[[str], None] | None,
+    first_slope: float = 1.0,
 ) -> Root:
     """The parameter at which measure(parameter) = goal: secants on log against log.
 
     Stops at |measure / goal - 1| <= tolerance, after :data:`MAX_EVALUATIONS`, or pinned on a
     bound; returns the best point (``on_bound`` when it sits on a bound short of the goal).
+    ``first_slope`` is d log(measure) / d log(parameter) assumed for the first step (1: a
+    proportional response; a weaker one, measured, saves evaluations).
     """
     t_start = time.perf_counter()
     low, high = (math.log(b) for b in bounds)
@@ -108,7 +114,7 @@ def log_root(
             )
         if abs(model / goal - 1) <= tolerance:
             break
-        x_new = next_x(points, low, high)
+        x_new = next_x(points, low, high, first_slope)
         if x_new == x:  # pinned on a bound
             break
         x, k = x_new, math.exp(x_new)
