@@ -13,21 +13,28 @@ MF-Swift ``.tir`` file (one with FREQ_LONG, FREQ_LAT, FREQ_YAW and LATERAL_STIFF
   MuJoCo's FREQ_LONG and the loaded vertical plate at FNOMIN
   (:func:`tyremjc.sim.tir_rig_calibration.measure_vertical_plate`, ``calibrate --rig``'s
   check) at the tread's radial stiffness and at ``--soft-tread``;
-* ``bending``: the belt's lateral bending stiffness EI_y scaled (the default E d b^3 / 12),
-  k_w and k_phi fitted again to FREQ_LAT and FREQ_YAW each time
-  (:func:`tyremjc.sim.tir_calibration.fit_out_of_plane_modes`), then ``compare``'s lateral
-  plate (C_Fy), its cornering stiffness and trail (the cornering rig at -+0.1 deg and 1 deg,
-  ``--duration``, ``--window``).
+* ``residual``: the string that meets FREQ_LONG on the ring (k_w and k_phi fitted to the
+  modes again) with the tread's radial stiffness softened, a residual radial compliance at
+  the contact in series with the belt (MF-Swift's residual vertical stiffness): for each
+  ``brush_radial_stiffness``, the loaded vertical plate at FNOMIN, the axle's descent there
+  (:func:`tyremjc.sim.stiffness.plate_vertical_brush`), and the cornering stiffness on
+  ``compare``'s rig (alpha = -+0.1 deg); beside the file's descent at FNOMIN from its
+  vertical law (:func:`file_deflection_m`);
+* ``bending``: the belt's lateral bending stiffness EI_y scaled (the default E d b^3 / 12,
+  whatever EI_y the tyre file holds), k_w and k_phi fitted again to FREQ_LAT and FREQ_YAW
+  each time (:func:`tyremjc.sim.tir_calibration.fit_out_of_plane_modes`), then
+  ``compare``'s lateral plate (C_Fy), its cornering stiffness and trail (the cornering rig
+  at -+0.1 deg and 1 deg, ``--duration``, ``--window``).
 
 Usage (from the repository root; the tyre file from ``tyremjc calibrate --tir FILE --out
 tyre.toml --rig``)::
 
     PYTHONPATH=$PWD python scripts/tir_sensitivity.py --tir TASS_car205_60R15.tir \
-        --params tno.toml [--only strings|bending] [--json]
+        --params tno.toml [--only strings|residual|bending] [--json]
 
-Measured for TNO's 205/60R15 (docs/calibration.md): 6 s for ``strings``, 3.5 min for
-``bending`` on two cores (the rows whose k_phi ends on its bound take about a minute of
-fitting each).
+Measured for TNO's 205/60R15 (docs/calibration.md): 6 s for ``strings``, about 2 min
+for ``residual``, 4 min for ``bending`` on two cores (the rows whose k_phi ends on its
+bound simulate at a tenth of the step).
 """
 
 from __future__ import annotations
@@ -44,6 +51,7 @@ import scipy.optimize
 
 from tyremjc.sim import cornering
 from tyremjc.sim import cornering_sweep
+from tyremjc.sim import stiffness
 from tyremjc.sim import tir_calibration
 from tyremjc.sim import tir_compare
 from tyremjc.sim import tir_rig_calibration
@@ -54,6 +62,8 @@ from tyremjc.theory.tir import read_tir
 
 STRING_LENGTHS_M = (0.16, 0.14, 0.125)
 EI_FACTORS = (1.0, 0.1, 0.06, 0.045, 0.03)
+#: The tread's radial stiffness of the ``residual`` rows [N/m^2] (the default 5e7 first).
+RESIDUAL_TREADS = (5e7, 1e7, 3e6, 1.3e6)
 
 
 def _with_string(tyre: TyreFile, ls: float) -> TyreFile:
@@ -113,9 +123,79 @@ def strings(tyre: TyreFile, tir: TirFile, *, m: int, soft_tread: float) -> list[
     return rows
 
 
+def _vertical_coefficient(tir: TirFile, names: tuple[str, ...]) -> float:
+    """A vertical-law coefficient wherever the file's MF version keeps it, else 0."""
+    for section in ("VERTICAL", "LOADED_RADIUS_COEFFICIENTS"):
+        for key in names:
+            try:
+                return tir.number(section, key)
+            except KeyError:
+                continue
+    return 0.0
+
+
+def file_deflection_m(tir: TirFile) -> float:
+    """The file's tyre deflection at FNOMIN, zero speed and slip, NOMPRES [m].
+
+    MF-Tyre / MF-Swift 6.x's vertical law F_z = (q_Fz1 x + q_Fz2 x^2) FNOMIN, x = rho / R0,
+    with q_Fz1 = sqrt((C_z R0 / FNOMIN)^2 - 4 q_Fz2) (C_z = VERTICAL_STIFFNESS, the
+    tangent stiffness at FNOMIN) unless the file gives a non-zero q_Fz1, solved for
+    F_z = FNOMIN. q_Fz2 is ``[VERTICAL] Q_FZ2`` (MF 6.2) or ``[LOADED_RADIUS_COEFFICIENTS]
+    QFZ2`` (MF 6.1), 0 where absent (the linear law).
+    """
+    q2 = _vertical_coefficient(tir, ("Q_FZ2", "QFZ2"))
+    r0, c_z = tir.unloaded_radius_m, tir.vertical_stiffness_n_per_m
+    q1 = _vertical_coefficient(tir, ("Q_FZ1", "QFZ1"))
+    if q1 == 0:
+        q1 = math.sqrt((c_z * r0 / tir.fnomin_n) ** 2 - 4.0 * q2)
+    x = 1.0 / q1 if q2 == 0 else (math.sqrt(q1 * q1 + 4.0 * q2) - q1) / (2.0 * q2)
+    return x * r0
+
+
+def residual(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: float) -> list[dict]:
+    """The ``residual`` table (the module docstring)."""
+    goal = float(tir.freq_long_hz)
+    low = 1.0001 * tyre.sidewall_geometry().deflated_distance
+    ls = scipy.optimize.brentq(
+        lambda x: tir_compare.freq_long_hz(_with_string(tyre, x)) - goal,
+        1.1 * low, tyre.sidewall.string_length,
+    )  # fmt: skip
+    base, _ = tir_calibration.fit_out_of_plane_modes(
+        _with_string(tyre, ls), tir.freq_lat_hz, tir.freq_yaw_hz
+    )
+    options = tir_compare.rig_options(base, tir, m=m)
+    rows = []
+    for k in RESIDUAL_TREADS:
+        trial = dataclasses.replace(
+            base, tread=dataclasses.replace(base.tread, brush_radial_stiffness=k)
+        )
+        k_z, descent = stiffness.plate_vertical_brush(
+            trial.model_params(), load=options.load, tyre=tir_compare.rig_options(
+                trial, tir, m=m).tyre
+        )  # fmt: skip
+        c_fa = tir_rig_calibration.measure_cornering_stiffness(
+            trial, tir, m=m, duration=duration, window=window
+        )
+        rows.append({
+            "brush_radial_stiffness_n_per_m2": k,
+            "string_length_m": ls,
+            "vertical_plate_n_per_m": k_z,
+            "descent_m": descent,
+            "cornering_stiffness_n_per_rad": c_fa,
+        })  # fmt: skip
+        print(f"tread radial {k:g}: done", file=sys.stderr)
+    return rows
+
+
+def default_bending(tyre: TyreFile) -> float:
+    """The belt's default lateral bending stiffness E d b^3 / 12 for this tyre [N m^2]."""
+    derived = dataclasses.replace(tyre, params=tyre.params.replace(lateral_bending_stiffness=None))
+    return derived.model_params().out_of_plane.lateral_bending_stiffness
+
+
 def bending(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: float) -> list[dict]:
     """The ``bending`` table (the module docstring)."""
-    default = tyre.model_params().out_of_plane.lateral_bending_stiffness
+    default = default_bending(tyre)
     rows = []
     for factor in EI_FACTORS:
         t0 = time.perf_counter()
@@ -151,7 +231,7 @@ def bending(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: fl
 
 def _print(name: str, rows: list[dict], tir: TirFile) -> None:
     print(f"\n{name}")
-    keys = list(rows[0]) if name == "bending" else list(rows[-1])
+    keys = list(rows[0]) if name != "strings" else list(rows[-1])
     print(" | ".join(keys))
     for row in rows:
         print(" | ".join(_fmt(row.get(k)) for k in keys))
@@ -159,6 +239,11 @@ def _print(name: str, rows: list[dict], tir: TirFile) -> None:
         print(
             f"file: LATERAL_STIFFNESS {tir.lateral_stiffness_n_per_m:.6g} N/m, FREQ_YAW "
             f"{tir.freq_yaw_hz:g} Hz"
+        )
+    elif name == "residual":
+        print(
+            f"file: VERTICAL_STIFFNESS {tir.vertical_stiffness_n_per_m:.6g} N/m, descent at "
+            f"FNOMIN {file_deflection_m(tir):.5g} m"
         )
     else:
         print(f"file: VERTICAL_STIFFNESS {tir.vertical_stiffness_n_per_m:.6g} N/m, FREQ_LONG "
@@ -177,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--tir", required=True, help="an MF-Swift .tir file")
     parser.add_argument("--params", required=True, help="the tyre file calibrated from it")
-    parser.add_argument("--only", choices=("strings", "bending"))
+    parser.add_argument("--only", choices=("strings", "residual", "bending"))
     parser.add_argument("-m", "--m", type=int, default=64, help="belt elements (default 64)")
     parser.add_argument("--duration", type=float, default=1.2, help="cornering runs [s]")
     parser.add_argument("--window", type=float, default=0.3, help="their window [s]")
@@ -189,6 +274,8 @@ def main(argv: list[str] | None = None) -> int:
     out = {}
     if args.only in (None, "strings"):
         out["strings"] = strings(tyre, tir, m=args.m, soft_tread=args.soft_tread)
+    if args.only in (None, "residual"):
+        out["residual"] = residual(tyre, tir, m=args.m, duration=args.duration, window=args.window)
     if args.only in (None, "bending"):
         out["bending"] = bending(tyre, tir, m=args.m, duration=args.duration, window=args.window)
     if args.json:

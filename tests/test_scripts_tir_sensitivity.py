@@ -1,4 +1,4 @@
-"""scripts/tir_sensitivity.py: the sidewall-string rows of docs/calibration.md, section 3.
+"""scripts/tir_sensitivity.py: the tables of docs/calibration.md, section 3 (the cheap parts).
 
 On the tests' synthetic MF 6.2 file (the MF-Swift 205/60R15's [STRUCTURAL] values) with a
 RIM_WIDTH, calibrated by the quick calibration: the section's arc checked by inverting
@@ -7,6 +7,7 @@ the arc-length relation, the FREQ_LONG row checked against the ring it was solve
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
@@ -45,7 +46,47 @@ def test_the_string_rows(load_script):
         assert values == sorted(values, reverse=True), key
     section = rows[-1]
     assert section["what"] == "the section's arc" and section["string_length_m"] == ls
-    # Measured (TNO's file, the same values): 377.2 and 346.8 kN/m; a softer radial tread
+    # Measured (TNO's file, the same values): 377.2 and 346.7 kN/m; a softer radial tread
     # lowers the loaded plate, and both stay above the file's VERTICAL_STIFFNESS.
     k_z, soft = section["vertical_plate_n_per_m"], section["vertical_plate_soft_tread_n_per_m"]
     assert tir.vertical_stiffness_n_per_m < soft < k_z
+
+
+def test_the_files_deflection_at_fnomin(load_script):
+    """MF 6.x's vertical law solved at FNOMIN: the law at the descent gives FNOMIN back and
+    its slope there (central differences) VERTICAL_STIFFNESS, on ExternData's MF 6.1 file
+    (QFZ2 = 15.4); without the quadratic term the descent is FNOMIN / C_z exactly."""
+    from tests.theory.test_tir import MF61
+    from tyremjc.theory.tir import read_tir
+
+    script = load_script("tir_sensitivity")
+    tir = read_tir(MF61)
+    r0, fz0, c_z = tir.unloaded_radius_m, tir.fnomin_n, tir.vertical_stiffness_n_per_m
+    q2 = 15.4
+    q1 = math.sqrt((c_z * r0 / fz0) ** 2 - 4 * q2)
+
+    def law(rho: float) -> float:
+        return (q1 * rho / r0 + q2 * (rho / r0) ** 2) * fz0
+
+    rho = script.file_deflection_m(tir)
+    assert law(rho) == pytest.approx(fz0, rel=1e-12)
+    h = 1e-6
+    assert (law(rho + h) - law(rho - h)) / (2 * h) == pytest.approx(c_z, rel=1e-8)
+    # The quadratic term makes the law progressive: the descent exceeds FNOMIN / C_z.
+    assert rho > fz0 / c_z
+    linear = parse_tir(SYNTHETIC_62)  # no [VERTICAL] Q_FZ2
+    assert script.file_deflection_m(linear) == pytest.approx(
+        linear.fnomin_n / linear.vertical_stiffness_n_per_m, rel=1e-14
+    )
+
+
+def test_the_bending_rows_start_from_the_default_belt(load_script):
+    # Whatever EI_y the tyre file holds (a --rig calibration fits it), the rows scale
+    # E d b^3 / 12 of its belt (DESIGN.md).
+    script = load_script("tir_sensitivity")
+    tyre = tir_calibration.calibrate_from_tir(parse_tir(SYNTHETIC_62)).tyre
+    p = tyre.model_params()
+    by_hand = p.elastic_modulus * p.thickness * p.width**3 / 12
+    fitted = dataclasses.replace(tyre, params=tyre.params.replace(lateral_bending_stiffness=1.0))
+    assert fitted.model_params().out_of_plane.lateral_bending_stiffness == 1.0
+    assert script.default_bending(fitted) == pytest.approx(by_hand, rel=1e-14)
