@@ -152,14 +152,9 @@ def _plate_method(m: int, tolerance: float) -> str:
 
 
 def fit_lateral_stiffness(
-    tyre: TyreFile,
-    tir: TirFile,
-    goal: float,
-    *,
-    m: int,
-    tolerance: float = 0.01,
+    tyre: TyreFile, tir: TirFile, goal: float, *, m: int, tolerance: float = 0.01,
     progress: Callable[[str], None] | None = None,
-) -> tuple[TyreFile, RigTarget]:
+) -> tuple[TyreFile, RigTarget]:  # fmt: skip
     """Fits k_w to the file's LATERAL_STIFFNESS on compare's lateral plate at FNOMIN."""
 
     def measure(k_w: float) -> float:
@@ -210,22 +205,16 @@ def modes_at_bending(
         _with_params(tyre, lateral_bending_stiffness=ei_y), f_lat, f_yaw
     )
     k_phi = trial.params.out_of_plane.twist_sidewall_stiffness
-    if flags.get("twist_sidewall_stiffness") and k_phi >= OUT_OF_PLANE_BOUNDS[
-        "twist_sidewall_stiffness"
-    ][1] * (1 - 1e-12):
+    high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"][1]
+    if flags.get("twist_sidewall_stiffness") and k_phi >= high * (1 - 1e-12):
         trial = saturated_twist(trial)
     return trial, flags
 
 
 def fit_lateral_bending(
-    tyre: TyreFile,
-    tir: TirFile,
-    goal: float,
-    *,
-    m: int,
-    tolerance: float = 0.01,
+    tyre: TyreFile, tir: TirFile, goal: float, *, m: int, tolerance: float = 0.01,
     progress: Callable[[str], None] | None = None,
-) -> tuple[TyreFile, RigTarget, dict[str, bool]]:
+) -> tuple[TyreFile, RigTarget, dict[str, bool]]:  # fmt: skip
     """Fits EI_y to the file's LATERAL_STIFFNESS, the modes fitted again at each EI_y.
 
     Returns:
