@@ -240,3 +240,24 @@ def test_the_rows_sit_on_mujoco_s_twisted_sections_and_the_iso_cambered_road():
             checked.append((fn[e, q, 2] - fn[e, q, 0]) / expected - 1.0)
     assert len(checked) >= 10
     assert max(abs(x) for x in checked) < 1e-2
+
+
+def test_set_camber_is_a_tread_built_at_that_camber():
+    """The host-coupled tyre tilts its road each step (flex_tyre): set_camber then gives the
+    forces of a tread built at that camber, exactly; hub_x is MuJoCo's rim centre x; a
+    camber out of range is refused naming it."""
+    o, r = _rolled(3)
+    tyre, gamma = o.tyre, math.radians(2.5)
+    built = BrushTread3D(r.model, r.params, tyre.m, 3, tyre.tread, None, camber=gamma)
+    tilted = BrushTread3D(r.model, r.params, tyre.m, 3, tyre.tread, None)
+    tilted.set_camber(gamma)
+    data = mujoco.MjData(r.model)
+    data.qpos[:], data.qvel[:] = r.final_qpos, r.final_qvel
+    dt = r.model.opt.timestep
+    q_built, q_tilted = built.forces(r.model, data, dt), tilted.forces(r.model, data, dt)
+    assert np.abs(q_built).max() > 0.0
+    np.testing.assert_array_equal(q_built, q_tilted)
+    assert (built.last_fy, built.last_fz) == (tilted.last_fy, tilted.last_fz)
+    assert tilted.hub_x(r.final_qpos) == pytest.approx(_hub_x(r), abs=1e-12)
+    with pytest.raises(ValueError, match="camber"):
+        tilted.set_camber(0.5)

@@ -229,7 +229,7 @@ class FlexibleTyre:
         self._v = {k: int(joint(j).dofadr[0]) for k, j in self._joints()}
         # The rim's spin hinge points along -y: a forward roll is a negative hinge speed.
         self._spin_sign = float(self.model.jnt_axis[joint(names.RIM_SPIN_JOINT).id][1])
-        self._x0 = float(self.tread._x0 if self.planar else self.tread._args[1][1])  # [m]
+        self._x0 = self.tread.rim_x  # [m]
         self._raw = np.zeros(tread3d_kernel.RESULT_SIZE)
         self._rim = self.model.body(names.RIM).id
         parents = self.model.body_parentid
@@ -291,9 +291,7 @@ class FlexibleTyre:
                 f"(the tyre accepts {math.degrees(CAMBER_LIMIT):.0f}): the host rolled over "
                 "or diverged; try a smaller steer or a smaller time step."
             )
-        self.tread.camber = camber
-        pars = self.tread._args[1]
-        pars[13], pars[14] = math.cos(camber), math.sin(camber)
+        self.tread.set_camber(camber)
 
     def _substep(self, vx: float, height: float, rate: float, spin: float) -> np.ndarray:
         """One tyre step with the rim at ``height`` moving at ``rate``.

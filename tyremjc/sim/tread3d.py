@@ -82,6 +82,10 @@ from tyremjc.sim.tread import tread_kinds
 __all__ = ["BrushTread3D", "Tread3DState", "row_offsets"]
 
 
+#: Places in the kernel's parameter row: the rim's x at rest, the camber's cosine and sine.
+_PAR_X0, _PAR_COS, _PAR_SIN = 1, 13, 14
+
+
 def row_offsets(tread: TreadParams, params: TyreParams) -> np.ndarray:
     """Lateral offsets eta_r of the rows across the tread width, (rows,) [m]."""
     width = params.width if tread.tread_width is None else tread.tread_width
@@ -98,6 +102,8 @@ class Tread3DState:
         sliding: Whether it slid (the friction circle), (m s rows,).
         normal_force: Its normal force [N]; tangential_force: along the road's x [N];
             lateral_force: along the road's y (ISO Y) [N], each (m s rows,).
+        root_x: The bristle roots' road x [m]; root_y: their road y (ISO Y) [m], each
+            (m s rows,), meaningful where ``in_contact``.
         dissipation: The tread's dissipated power at the last step, released bristle
             energy included [W].
     """
@@ -107,6 +113,8 @@ class Tread3DState:
     normal_force: np.ndarray
     tangential_force: np.ndarray
     lateral_force: np.ndarray
+    root_x: np.ndarray
+    root_y: np.ndarray
     dissipation: float = 0.0
 
 
@@ -210,11 +218,28 @@ class BrushTread3D:
         f, b = self._state_f, self._state_b
         self.state = Tread3DState(
             in_contact=b[0], sliding=b[1], normal_force=f[1], tangential_force=f[0],
-            lateral_force=f[2],
+            lateral_force=f[2], root_x=f[3], root_y=f[4],
         )  # fmt: skip
         self.last_fx = self.last_fz = self.last_fy = self.last_drum_moment = 0.0
         self._views: tuple = ()
         self._data = None
+
+    @property
+    def rim_x(self) -> float:
+        """The rim centre's road x with the rig's road slide at zero [m]."""
+        return float(self._args[1][_PAR_X0])
+
+    def hub_x(self, qpos: np.ndarray) -> float:
+        """The rim centre's road x at the configuration ``qpos`` [m]."""
+        return self.rim_x + float(qpos[self._args[0][3]])
+
+    def set_camber(self, camber: float) -> None:
+        """Tilts the road to the camber gamma [rad], |gamma| < 0.5, from the next step on."""
+        if not (math.isfinite(camber) and abs(camber) < 0.5):
+            raise ValueError(f"camber must be in (-0.5, 0.5) rad, got {camber!r}.")
+        self.camber = camber
+        pars = self._args[1]
+        pars[_PAR_COS], pars[_PAR_SIN] = math.cos(camber), math.sin(camber)
 
     def lateral_speed(self, t: float) -> float:
         """The road's speed along ISO Y at time t [m/s]."""
@@ -233,7 +258,7 @@ class BrushTread3D:
         qpos, qvel = self._views
         omega = self.yaw_rate(data.time)
         if omega != 0.0 and self.yaw_centre is None:  # the contact centre C at the turn's start
-            self.yaw_centre = float(self._args[1][1] + qpos[self._args[0][3]])
+            self.yaw_centre = self.hub_x(qpos)
         centre = 0.0 if self.yaw_centre is None else self.yaw_centre
         kernel.brush3d_forces(
             qpos, qvel, dt, self.lateral_speed(data.time), omega, centre, *self._args

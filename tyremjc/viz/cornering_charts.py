@@ -90,10 +90,9 @@ def plot_patch(result: CorneringResult, *, magnify: float = 10.0) -> Figure:
     tread = result.tread
     st = tread.state
     rows = tread.eta.size
-    f = tread._state_f
     k_x = tread.tread.brush_tangential_stiffness
     k_y = tread.tread.lateral_stiffness
-    hub_x = float(tread._args[1][1] + result.rolling.final_qpos[tread._args[0][3]])
+    hub_x = tread.hub_x(result.rolling.final_qpos)
     touch = st.in_contact
     n = touch.size
     eta = np.tile(tread.eta, n // rows)
@@ -101,8 +100,8 @@ def plot_patch(result: CorneringResult, *, magnify: float = 10.0) -> Figure:
     # (l the chord, 2 R sin(pi / m)).
     chord = 2.0 * result.rolling.params.radius * np.sin(np.pi / tread.m)
     per = chord / (tread.tread.brush_samples * rows)
-    x = f[3] - f[0] / (k_x * per) - hub_x
-    y = f[4] - f[2] / (k_y * per)
+    x = st.root_x - st.tangential_force / (k_x * per) - hub_x
+    y = st.root_y - st.lateral_force / (k_y * per)
     fig = new_figure(11.0, 4.5)
     a, b = fig.subplots(1, 2)
     for r in range(rows):
