@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pytest
@@ -85,3 +86,27 @@ def test_file_without_pressure_is_a_one_line_error():
     with pytest.raises(ValueError) as e:
         calibrate_from_tir(read_tir(MF52))
     assert "NOMPRES" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_a_freq_yaw_out_of_reach_leaves_the_twist_saturated_not_locked():
+    """FREQ_YAW above what the default belt reaches even with the twist locked: the quick
+    calibration reports it on its bound with its residual, and leaves k_phi where the n = 1
+    mode is 1e-3 below the locked twist's rather than at 1e8 N m/rad per m (which would only
+    shorten every simulation's step)."""
+    from tyremjc.sim.tir_calibration import OUT_OF_PLANE_BOUNDS
+    from tyremjc.sim.tir_calibration import TWIST_SATURATION
+
+    high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"][1]
+    base = calibrate_from_tir(parse_tir(SYNTHETIC_62)).tyre
+    locked = model_values(
+        dataclasses.replace(base, params=base.params.replace(twist_sidewall_stiffness=high))
+    )["freq_yaw_hz"]
+    goal = 1.2 * locked  # out of reach
+    text = SYNTHETIC_62.replace("FREQ_YAW = 53.46", f"FREQ_YAW = {goal!r}")
+    result = calibrate_from_tir(parse_tir(text))
+    yaw = next(t for t in result.targets if t.name == "freq_yaw_hz")
+    assert yaw.on_bound and yaw.residual == pytest.approx(
+        (1 - TWIST_SATURATION) / 1.2 - 1, rel=1e-9
+    )
+    assert yaw.value < 0.5 * high  # measured 2.94e7: the default belt needs a stiff twist
+    assert "out_of_plane.twist_sidewall_stiffness" in result.to_dict()["on_bound"]

@@ -47,6 +47,7 @@ from tyremjc.theory.tyre_size import BELT_WIDTH_FRACTION
 
 __all__ = [
     "OUT_OF_PLANE_BOUNDS",
+    "TWIST_SATURATION",
     "Calibration",
     "Check",
     "Refused",
@@ -54,6 +55,7 @@ __all__ = [
     "calibrate_from_tir",
     "fit_out_of_plane_modes",
     "model_values",
+    "saturated_twist",
 ]
 
 #: The targets refused (they need the rig), with the reason.
@@ -73,6 +75,8 @@ OUT_OF_PLANE_BOUNDS = {
     "lateral_sidewall_stiffness": (1e2, 1e9),
     "twist_sidewall_stiffness": (1e0, 1e8),
 }
+#: How far below the locked twist's n = 1 mode a saturated k_phi leaves it [-].
+TWIST_SATURATION = 1e-3
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -293,7 +297,9 @@ def fit_out_of_plane_modes(
 
     Returns:
         The tyre with the two stiffnesses, and for each fitted one whether it sits on its
-        bound (k_w in [1e2, 1e9] N/m^2, k_phi in [1, 1e8] N m/rad per m).
+        bound (k_w in [1e2, 1e9] N/m^2, k_phi in [1, 1e8] N m/rad per m). Where FREQ_YAW is
+        above what the belt reaches with the twist locked, k_phi is left saturated
+        (:func:`saturated_twist`), not at 1e8, and flagged on its bound.
     """
     bounds = OUT_OF_PLANE_BOUNDS
     goals = {"lateral_sidewall_stiffness": ("freq_lat_hz", f_lat)}
@@ -315,7 +321,34 @@ def fit_out_of_plane_modes(
         after = tyre.params.out_of_plane
         if all(math.isclose(getattr(before, f), getattr(after, f), rel_tol=_TOL) for f in bounds):
             break
+    high = bounds["twist_sidewall_stiffness"][1]
+    k_phi = tyre.params.out_of_plane.twist_sidewall_stiffness
+    if flags.get("twist_sidewall_stiffness") and k_phi >= high * (1 - 1e-12):
+        tyre = saturated_twist(tyre)
     return tyre, flags
+
+
+def saturated_twist(tyre: TyreFile) -> TyreFile:
+    """k_phi lowered from its bound to where the n = 1 mode is TWIST_SATURATION below it.
+
+    For a tyre whose k_phi sits on its upper bound (the twist locked, FREQ_YAW out of
+    reach): the smallest k_phi whose n = 1 out-of-plane mode (the ring of
+    :func:`model_values`) is (1 - TWIST_SATURATION) times the locked twist's. A stiffer
+    twist moves the mode by less than that and only shortens the simulations' step (the
+    twist hinge's own frequency; docs/calibration.md, section 3).
+    """
+    low, high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"]
+    locked = model_values(_with(tyre, "params", twist_sidewall_stiffness=high))["freq_yaw_hz"]
+    goal = (1.0 - TWIST_SATURATION) * locked
+
+    def residual(k: float) -> float:
+        return math.log(model_values(_with(tyre, "params", twist_sidewall_stiffness=k))[
+            "freq_yaw_hz"] / goal)  # fmt: skip
+
+    if residual(low) >= 0:  # the mode does not need the twist at all
+        return _with(tyre, "params", twist_sidewall_stiffness=low)
+    value, _ = _root(residual, low, high)
+    return _with(tyre, "params", twist_sidewall_stiffness=value)
 
 
 def calibrate_from_tir(tir: TirFile, *, base: TyreFile | None = None, m: int = 64) -> Calibration:

@@ -40,15 +40,15 @@ import dataclasses
 import math
 from collections.abc import Callable
 
-import scipy.optimize
-
 from tyremjc.errors import ImplausibleResultError
 from tyremjc.sim import cornering
 from tyremjc.sim import tir_compare
 from tyremjc.sim.tir_calibration import OUT_OF_PLANE_BOUNDS
+from tyremjc.sim.tir_calibration import TWIST_SATURATION
 from tyremjc.sim.tir_calibration import Target
 from tyremjc.sim.tir_calibration import fit_out_of_plane_modes
 from tyremjc.sim.tir_calibration import model_values
+from tyremjc.sim.tir_calibration import saturated_twist
 from tyremjc.sim.tir_rig_root import RigTarget
 from tyremjc.sim.tir_rig_root import log_root
 from tyremjc.sim.tir_rig_root import rig_target
@@ -81,8 +81,6 @@ EI_PARAMETER = "out_of_plane.lateral_bending_stiffness"
 EI_BOUNDS = (1e-3, 10.0)
 #: d log C_Fy / d log EI_y assumed for the first step (measured 0.076, the module docstring).
 EI_FIRST_SLOPE = 0.08
-#: How far below the locked twist's n = 1 mode the saturated k_phi leaves it [-].
-TWIST_SATURATION = 1e-3
 #: The quick calibration's mode targets and the sidewall stiffness each fits.
 _MODES = {"freq_lat_hz": "lateral_sidewall_stiffness", "freq_yaw_hz": "twist_sidewall_stiffness"}
 
@@ -170,28 +168,6 @@ def fit_lateral_stiffness(
     return _with_params(tyre, lateral_sidewall_stiffness=root.value), target
 
 
-def saturated_twist(tyre: TyreFile) -> TyreFile:
-    """k_phi lowered from its bound to where the n = 1 mode is within TWIST_SATURATION of it.
-
-    For a tyre whose k_phi sits on its upper bound (the twist locked): the smallest k_phi
-    whose n = 1 out-of-plane mode (the quick calibration's ring) is (1 - TWIST_SATURATION)
-    times the locked twist's.
-    """
-    low, high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"]
-    locked = model_values(_with_params(tyre, twist_sidewall_stiffness=high))["freq_yaw_hz"]
-    goal = (1.0 - TWIST_SATURATION) * locked
-
-    def residual(x: float) -> float:
-        trial = _with_params(tyre, twist_sidewall_stiffness=math.exp(x))
-        return math.log(model_values(trial)["freq_yaw_hz"] / goal)
-
-    a, b = math.log(low), math.log(high)
-    if residual(a) >= 0:  # the mode does not need the twist at all
-        return _with_params(tyre, twist_sidewall_stiffness=low)
-    x = scipy.optimize.brentq(residual, a, b, xtol=1e-10, rtol=1e-12)
-    return _with_params(tyre, twist_sidewall_stiffness=math.exp(x))
-
-
 def modes_at_bending(
     tyre: TyreFile, ei_y: float, f_lat: float | None, f_yaw: float | None
 ) -> tuple[TyreFile, dict[str, bool]]:
@@ -201,14 +177,7 @@ def modes_at_bending(
         The tyre, and for each fitted sidewall stiffness whether it sits on its bound (a
         saturated k_phi counts as on its bound: the mode is short of FREQ_YAW).
     """
-    trial, flags = fit_out_of_plane_modes(
-        _with_params(tyre, lateral_bending_stiffness=ei_y), f_lat, f_yaw
-    )
-    k_phi = trial.params.out_of_plane.twist_sidewall_stiffness
-    high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"][1]
-    if flags.get("twist_sidewall_stiffness") and k_phi >= high * (1 - 1e-12):
-        trial = saturated_twist(trial)
-    return trial, flags
+    return fit_out_of_plane_modes(_with_params(tyre, lateral_bending_stiffness=ei_y), f_lat, f_yaw)
 
 
 def fit_lateral_bending(
@@ -264,7 +233,7 @@ def refitted_modes(
                 + "; fitted again at the rig's EI_y (LATERAL_STIFFNESS)"
                 + (
                     f"; the twist saturated: k_phi within {TWIST_SATURATION:g} of the "
-                    "locked twist's mode (tyremjc.sim.tir_rig_lateral.saturated_twist)"
+                    "locked twist's mode (tyremjc.sim.tir_calibration.saturated_twist)"
                     if saturated
                     else ""
                 ),
