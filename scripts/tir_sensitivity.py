@@ -33,8 +33,7 @@ tyre.toml --rig``)::
         --params tno.toml [--only strings|residual|bending] [--json]
 
 Measured for TNO's 205/60R15 (docs/calibration.md): 6 s for ``strings``, about 2 min
-for ``residual``, 4 min for ``bending`` on two cores (the rows whose k_phi ends on its
-bound simulate at a tenth of the step).
+for ``residual``, 78 s for ``bending`` on two cores.
 """
 
 from __future__ import annotations
