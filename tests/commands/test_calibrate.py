@@ -37,6 +37,15 @@ def test_calibrate_text_and_refusal(tmp_path, capsys):
     assert err.count("\n") == 1 and "NOMPRES" in err and not out.exists()
     assert cli.main(["calibrate", "--tir", str(MF52), "--out", str(tmp_path / "t.json")]) == 2
     assert ".toml" in capsys.readouterr().err
+    # The text report says why a target on its bound is not met, under its row (the
+    # synthetic MF 6.2 file's vertical stiffness is below the softest string sidewall's).
+    tir = tmp_path / "t62.tir"
+    tir.write_text(SYNTHETIC_62)
+    assert cli.main(["calibrate", "--tir", str(tir), "--out", str(out)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    row = next(i for i, x in enumerate(lines) if x.strip().startswith("vertical_stiffness"))
+    assert "ON BOUND" in lines[row]
+    assert lines[row + 1].strip().startswith("why: the softest string sidewall")
 
 
 def test_the_calibration_model_is_mujocos(capsys):
@@ -309,6 +318,8 @@ def test_calibrate_rig_fits_the_lateral_stiffness_by_the_belts_bending(tmp_path,
     assert abs(first(1) / targets["freq_yaw_hz"]["model"] - 1) < 1e-3
     yaw = targets["freq_yaw_hz"]
     assert yaw["on_bound"] == (yaw["residual"] < -1e-6)
+    if yaw["on_bound"]:  # measured: 50.64 Hz, -5.3 %, the locked twist's 50.69 Hz
+        assert "FREQ_YAW out of reach" in yaw["bound_reason"]
     assert yaw["residual"] == pytest.approx(yaw["model"] / 53.46 - 1, rel=1e-12)
 
 

@@ -55,6 +55,8 @@ def test_residuals_and_the_bound(synthetic):
     # on its bound pi L0 / 2 and the residual is reported (+0.61 %), not hidden.
     vertical = by_name["vertical_stiffness_n_per_m"]
     assert vertical.on_bound and 0 < vertical.residual < 0.03
+    assert "the softest string sidewall" in vertical.bound_reason
+    assert all(t.bound_reason == "" for t in synthetic.targets if not t.on_bound)
     distance = synthetic.tyre.sidewall_geometry().deflated_distance
     assert synthetic.tyre.sidewall.string_length == pytest.approx(math.pi * distance / 2, rel=2e-6)
     # There k_r is near the semicircle's n_s P pi / 4 (sidewall.py): measured +1.38 % (the
@@ -109,4 +111,5 @@ def test_a_freq_yaw_out_of_reach_leaves_the_twist_saturated_not_locked():
         (1 - TWIST_SATURATION) / 1.2 - 1, rel=1e-9
     )
     assert yaw.value < 0.5 * high  # measured 2.94e7: the default belt needs a stiff twist
+    assert f"n = 1 mode is {locked:.4g} Hz" in yaw.bound_reason
     assert "out_of_plane.twist_sidewall_stiffness" in result.to_dict()["on_bound"]

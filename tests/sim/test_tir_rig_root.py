@@ -35,6 +35,25 @@ def test_a_goal_out_of_reach_ends_on_the_bound_and_says_so():
     )
     assert found.on_bound and math.isclose(found.value, 1e3, rel_tol=1e-12)
     assert len(found.history) <= root.MAX_EVALUATIONS
+    target = root.rig_target("y", "-", 2.0, found, "tread.k", "closed form")
+    assert target.on_bound and "tread.k reached its bound (1000)" in target.bound_reason
+    met = root.log_root(lambda k: k, 1.0, 2.0, (1e-3, 1e3), tolerance=1e-3, label="y",
+                        progress=None)  # fmt: skip
+    assert root.rig_target("y", "-", 2.0, met, "tread.k", "closed form").bound_reason == ""
+
+
+def test_a_measured_first_slope_saves_evaluations():
+    # y = k^0.08 (C_Fy against EI_y is about that): a slope-1 first step lands far short of
+    # the root and the secants need more evaluations than one taken at the measured slope.
+    def measure(k: float) -> float:
+        return k**0.08
+
+    goal = 0.75  # the root k = 0.75^(1 / 0.08) = 2.75e-2
+    args = {"tolerance": 1e-3, "label": "y", "progress": None}
+    slope_1 = root.log_root(measure, 1.0, goal, (1e-4, 10.0), **args)
+    measured = root.log_root(measure, 1.0, goal, (1e-4, 10.0), first_slope=0.08, **args)
+    assert abs(measured.model / goal - 1) <= 1e-3 and len(measured.history) == 2
+    assert len(slope_1.history) > len(measured.history)
 
 
 def test_the_next_step_stays_inside_the_bracket_and_the_bounds():

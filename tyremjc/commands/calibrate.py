@@ -142,6 +142,8 @@ def run(args: argparse.Namespace) -> int:
             f"  {t.name:28s} {t.tir:12.6g} {t.model:12.6g} {t.residual:+10.2e}  "
             f"{t.parameter} = {t.value:.6g}{flag}{cost}"
         )
+        if t.on_bound and t.bound_reason:
+            print(f"      why: {t.bound_reason}")
     for r in result.refused:
         value = "-" if r.tir is None else f"{r.tir:.6g}"
         print(f"  not calibrated: {r.name} ({value}): {r.reason}")

@@ -52,6 +52,7 @@ __all__ = [
     "Check",
     "Refused",
     "Target",
+    "bound_reason",
     "calibrate_from_tir",
     "fit_out_of_plane_modes",
     "model_values",
@@ -93,6 +94,7 @@ class Target:
         value: Its calibrated value [SI].
         on_bound: Whether the parameter sits on its bound (the target then is not met) [-].
         method: How the model's value is computed [-].
+        bound_reason: Why the target is not met where ``on_bound``, "" otherwise [-].
     """
 
     name: str
@@ -104,6 +106,7 @@ class Target:
     value: float
     on_bound: bool
     method: str
+    bound_reason: str = ""
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -443,6 +446,31 @@ def _rig_value(tir: TirFile, name: str) -> float | None:
         return None
 
 
+def bound_reason(tyre: TyreFile, parameter: str) -> str:
+    """Why a quick target whose ``parameter`` sits on its bound is not met (one line)."""
+    if parameter == "sidewall.string_length":
+        distance = tyre.sidewall_geometry().deflated_distance
+        if tyre.sidewall.string_length > 0.99 * distance * math.pi / 2:
+            return (
+                "the softest string sidewall (the semicircle, pi L0 / 2): the file's vertical "
+                "stiffness is below what the string sidewall gives at this pressure"
+            )
+        return "the stiffest string sidewall with an inflated equilibrium (the belt stretched)"
+    if parameter == "out_of_plane.twist_sidewall_stiffness":
+        low, high = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"]
+        if tyre.params.out_of_plane.twist_sidewall_stiffness <= low:
+            return "the n = 1 mode is above FREQ_YAW with no twist stiffness at all"
+        locked = model_values(_with(tyre, "params", twist_sidewall_stiffness=high))
+        ei_y = tyre.model_params().out_of_plane.lateral_bending_stiffness
+        return (
+            f"FREQ_YAW out of reach: with the twist locked the belt's n = 1 mode is "
+            f"{locked['freq_yaw_hz']:.4g} Hz at EI_y = {ei_y:.4g} N m^2 (one EI_y for the "
+            f"patch and the tilt); k_phi left {TWIST_SATURATION:g} below it"
+        )
+    low, high = OUT_OF_PLANE_BOUNDS["lateral_sidewall_stiffness"]
+    return f"k_w on its bound ({low:g} or {high:g} N/m^2)"
+
+
 def _targets(
     tyre: TyreFile, goals: dict[str, float], parameters: dict[str, str], bound: dict[str, bool]
 ) -> tuple[Target, ...]:
@@ -463,6 +491,11 @@ def _targets(
                 value=float(getattr(obj, key)),
                 on_bound=bound.get(parameters[name], False),
                 method=_METHODS[name],
+                bound_reason=(
+                    bound_reason(tyre, parameters[name])
+                    if bound.get(parameters[name], False)
+                    else ""
+                ),
             )
         )
     return tuple(out)

@@ -46,6 +46,7 @@ from tyremjc.sim import tir_compare
 from tyremjc.sim.tir_calibration import OUT_OF_PLANE_BOUNDS
 from tyremjc.sim.tir_calibration import TWIST_SATURATION
 from tyremjc.sim.tir_calibration import Target
+from tyremjc.sim.tir_calibration import bound_reason
 from tyremjc.sim.tir_calibration import fit_out_of_plane_modes
 from tyremjc.sim.tir_calibration import model_values
 from tyremjc.sim.tir_calibration import saturated_twist
@@ -229,6 +230,7 @@ def refitted_modes(
                 residual=model[t.name] / t.tir - 1.0,
                 value=float(getattr(tyre.params.out_of_plane, field)),
                 on_bound=flags.get(field, False),
+                bound_reason=(bound_reason(tyre, t.parameter) if flags.get(field, False) else ""),
                 method=t.method
                 + "; fitted again at the rig's EI_y (LATERAL_STIFFNESS)"
                 + (

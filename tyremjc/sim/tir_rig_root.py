@@ -142,6 +142,11 @@ def rig_target(
         parameter=parameter,
         value=root.value,
         on_bound=root.on_bound,
+        bound_reason=(
+            f"{parameter} reached its bound ({root.value:.6g}) short of the file's value"
+            if root.on_bound
+            else ""
+        ),
         method=method,
         wall_time_s=root.wall_time_s,
         evaluations=len(root.history),
