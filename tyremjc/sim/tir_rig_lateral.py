@@ -29,9 +29,9 @@ file fixes (:func:`lateral_lever`):
 * **The lateral sidewall stiffness k_w** where the file has neither mode (an MF 6.x file
   without MF-Swift's): the same root find, slope 1.
 
-Where the tread across is fitted too (``--fit-cornering``, before the plate), the cornering
-stiffness is measured again on the tyre the plate's fit leaves
-(:mod:`tyremjc.sim.tir_rig_calibration`).
+The slip-rig targets fitted before the plate (Kxk, the rolling resistance, with
+``--fit-cornering`` the cornering stiffness) are measured again on the tyre an EI_y fit
+leaves (:mod:`tyremjc.sim.tir_rig_calibration`).
 """
 
 from __future__ import annotations
@@ -192,7 +192,8 @@ def fit_lateral_bending(
         the fitted EI_y (for :func:`refitted_modes`).
     """
     f_lat, f_yaw = _modes(tir)
-    default = tyre.model_params().out_of_plane.lateral_bending_stiffness
+    derived = _with_params(tyre, lateral_bending_stiffness=None)  # E d b^3 / 12
+    default = derived.model_params().out_of_plane.lateral_bending_stiffness
     bounds = (EI_BOUNDS[0] * default, EI_BOUNDS[1] * default)
 
     def measure(ei_y: float) -> float:
