@@ -189,3 +189,25 @@ def test_parse_slips():
     for bad in ("a:b", "0:1:1", "1.5", "0:0.1:1000"):
         with pytest.raises(ValueError, match="--slips"):
             slip.parse_slips(bad)
+
+
+def test_a_stiff_tread_gets_a_stable_automatic_step():
+    """The brush tread's radial stiffness is explicit, so the automatic step's bound holds
+    it (spectrum.stable_timestep): at 5e8 N/m^2, 10 times the default, the step falls from
+    Table 1's accuracy cap 2.387e-4 s (where this roll failed its power balance, -0.0125)
+    to 1.52e-4 s, and the roll there is steady with the half step's rolling resistance
+    (measured +0.18 %)."""
+    import dataclasses
+
+    from tyremjc.model import spectrum
+
+    base = rolling.RollOptions(duration=0.4, window=0.1)
+    stiff = dataclasses.replace(base.tyre.tread, brush_radial_stiffness=5e8)
+    o = base.with_tyre(tread=stiff)
+    auto = spectrum.timestep(TyreParams(), o.rig_tyre)
+    assert auto < 0.7 * spectrum.timestep(TyreParams(), base.rig_tyre)
+    r = rolling.roll(TyreParams(), o)
+    assert r.timestep == pytest.approx(auto) and r.steady
+    half = rolling.roll(TyreParams(), o.with_tyre(timestep=0.5 * auto))
+    rr, rr_half = r.summary()["rolling_resistance_n"], half.summary()["rolling_resistance_n"]
+    assert rr == pytest.approx(rr_half, rel=5e-3)

@@ -168,6 +168,25 @@ def sms_rows(
     return rows
 
 
+def _tread_radial(params: TyreParams, config: TyreModelConfig) -> np.ndarray:
+    """The brush tread's explicit radial stiffness on a node in the patch, (a,) [N/m].
+
+    k_r ds on the radial freedom (``brush_radial_stiffness``, :mod:`tyremjc.sim.tread`):
+    the tread's forces are computed before each step, so in the step's limit they add to
+    the sidewall's; on every node, a bound (only the patch's carry it). With the default
+    tread it does not limit the step (the accuracy cap does); at 5e8 N/m^2 (10 times the
+    default) on Table 1's tyre the stable step falls to 0.64 of that cap, and a roll at the
+    cap failed its power balance (-0.0125) where half the step rolled steadily.
+    """
+    node = config.belt.node_dofs()
+    out = np.zeros(len(node.freedoms))
+    ds = elements.node_spacing(params, config.m)
+    for i, f in enumerate(node.freedoms):
+        if f.foundation == "radial":
+            out[i] = config.tread.brush_radial_stiffness * ds
+    return out
+
+
 def _bloch_parts(
     params: TyreParams,
     config: TyreModelConfig,
@@ -548,8 +567,9 @@ def stable_timestep(
     it: joint damping (sidewall, hinge) implicit; the tendon damping beta K explicit, but
     under implicit and implicitfast in MuJoCo 4.1 its part inside the mass matrix's
     sparsity (each node's own block) implicit (MuJoCo 4.2: all explicit). Found by
-    bisection on the spectral radius of the per-wave-number map. Contact and the soft
-    constraints' own dynamics (stable for timeconst >= 2 h) are not part of it.
+    bisection on the spectral radius of the per-wave-number map. The brush tread's radial
+    stiffness is part of it (on every node, :func:`_tread_radial`); MuJoCo's contact and
+    the soft constraints' own dynamics (stable for timeconst >= 2 h) are not.
 
     Args:
         params: The tyre.
@@ -565,6 +585,7 @@ def stable_timestep(
     """
     f = config.formulation
     k_n, mass_n, damp, g_n = _bloch_parts(params, config, f, inertia_scale(params, config, f))
+    k_n = k_n + np.diag(_tread_radial(params, config))  # the bound only, not the cap's spectrum
     z = _reduce(k_n, g_n)
     c_tendon, c_self = _tendon_damping(params, config, f)
     joint = np.diag(damp).astype(complex)
