@@ -56,11 +56,14 @@ simulations by a continuous tread layer on the belt's own smooth shape:
   of the sample's projection on the surface
   (:meth:`tyremjc.sim.tread_reference.ReferenceForces._road_frame`).
 
-The forces are explicit (computed from the state before each step); the defaults keep the
-tread's own frequency on a node mass (about 3.7e3 rad/s at m = 64) inside the explicit
-limit of the ``sms`` step. Geometry and kinematics are computed from ``qpos`` and ``qvel``
-in NumPy (no MuJoCo call), for the ``roll`` rim mount (road slide, vertical slide, spin
-hinge) with the wheel in the x-z plane.
+The forces are explicit (computed from the state before each step), so the automatic
+step's bound holds the tread's radial stiffness on every node
+(:func:`tyremjc.model.spectrum.stable_timestep`; in 3-D also its lateral and twist
+stiffness, :func:`tyremjc.model.out_of_plane.sms_stable_timestep`); the default tread's own
+frequency on a node mass (about 3.7e3 rad/s at m = 64) does not limit it. Geometry and
+kinematics are computed from ``qpos`` and ``qvel`` in NumPy (no MuJoCo call), for the
+``roll`` rim mount (road slide, vertical slide, spin hinge) with the wheel in the x-z
+plane.
 
 Only the elements that can touch are sampled. A sample lies at most
 :math:`|w| \le l\,\xi(1-\xi)\max|\alpha| \le \pi l/4` from its chord, so at least
