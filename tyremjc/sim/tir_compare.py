@@ -22,8 +22,9 @@ quantity                             model (rig or theory)          / file (MF, 
 ==================================== ======================================================
 
 The two plate stiffnesses are predictions where the calibration did not use them: ``calibrate
---rig`` fits LATERAL_STIFFNESS (by k_w) only on a file without FREQ_LAT and FREQ_YAW, and
-YAW_STIFFNESS never; the lateral one is the C_Fy of the lateral relaxation length.
+--rig`` fits LATERAL_STIFFNESS (by the belt's EI_y where the file has FREQ_LAT or FREQ_YAW,
+unless ``--keep-bending``; by k_w where it has neither), YAW_STIFFNESS never; the lateral
+one is the C_Fy of the lateral relaxation length.
 
 The relaxation lengths are MF 6.x's definition on both sides (Besselink et al. 2010, eqs.
 17-19): slip stiffness over the carcass stiffness at the contact, the model's from its own
