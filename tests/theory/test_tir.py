@@ -85,6 +85,9 @@ def test_mf61_public_file_values_and_sections():
     # No [STRUCTURAL] in this file: a clear message naming the section and the key.
     with pytest.raises(tr.TirKeyError, match=r"\[STRUCTURAL\] FREQ_LAT.*no \[STRUCTURAL\]"):
         _ = t.freq_lat_hz
+    # optional(): the accessor's value, or None where the file lacks it.
+    assert t.optional("freq_lat_hz") is None
+    assert t.optional("fnomin_n") == t.fnomin_n
 
 
 def test_mf52_public_file_values_tables_and_missing_pressure():

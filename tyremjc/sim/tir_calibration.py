@@ -440,10 +440,7 @@ def calibrate_from_tir(tir: TirFile, *, base: TyreFile | None = None, m: int = 6
 
 
 def _rig_value(tir: TirFile, name: str) -> float | None:
-    try:
-        return float(getattr(tir, name)) if hasattr(type(tir), name) else None
-    except TirKeyError:
-        return None
+    return tir.optional(name) if hasattr(type(tir), name) else None
 
 
 def bound_reason(tyre: TyreFile, parameter: str) -> str:

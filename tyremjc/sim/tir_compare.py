@@ -397,24 +397,17 @@ def compare_with_tir(
     )
 
 
-def _optional(tir: TirFile, name: str) -> float | None:
-    try:
-        return float(getattr(tir, name))
-    except TirKeyError:
-        return None
-
-
 def mismatch_notes(tyre: TyreFile, tir: TirFile) -> list[str]:
     """Notes where the tyre is not the file's: outer radius (1 %), pressure (NOMPRES)."""
     notes = []
     outer = tyre.params.radius + tyre.tread.radius
-    r0 = _optional(tir, "unloaded_radius_m")
+    r0 = tir.optional("unloaded_radius_m")
     if r0 is not None and not math.isclose(outer, r0, rel_tol=1e-2):
         notes.append(
             f"the tyre's outer radius {outer:.4g} m is not the file's UNLOADED_RADIUS "
             f"{r0:.4g} m: is it calibrated to this file (tyremjc calibrate --tir FILE)?"
         )
-    p0 = _optional(tir, "nompres_pa")
+    p0 = tir.optional("nompres_pa")
     if p0 is not None and not math.isclose(tyre.params.pressure, p0, rel_tol=1e-6):
         notes.append(
             f"the tyre's pressure {tyre.params.pressure:g} Pa is not the file's NOMPRES "

@@ -80,7 +80,6 @@ from tyremjc.sim.tyre_file import TyreFile
 from tyremjc.theory.magic_formula import MagicFormula
 from tyremjc.theory.magic_formula import steady_state
 from tyremjc.theory.tir import TirFile
-from tyremjc.theory.tir import TirKeyError
 
 __all__ = [
     "MAX_EVALUATIONS",
@@ -408,7 +407,7 @@ def vertical_check(
     tyre: TyreFile, tir: TirFile, *, m: int, progress: Callable[[str], None] | None = None
 ) -> Check | None:
     """The loaded vertical plate beside VERTICAL_STIFFNESS (None if the file lacks it)."""
-    goal = _optional(tir, "vertical_stiffness_n_per_m")
+    goal = tir.optional("vertical_stiffness_n_per_m")
     if goal is None:
         return None
     t0 = time.perf_counter()
@@ -431,13 +430,6 @@ def vertical_check(
             "VERTICAL_STIFFNESS by the ring's zero-load point-load stiffness (a proxy)"
         ),
     )
-
-
-def _optional(tir: TirFile, name: str) -> float | None:
-    try:
-        return float(getattr(tir, name))
-    except TirKeyError:
-        return None
 
 
 def _file_targets(tir: TirFile) -> tuple[float | None, float | None, float | None, str]:

@@ -55,7 +55,6 @@ from tyremjc.sim.tir_rig_root import log_root
 from tyremjc.sim.tir_rig_root import rig_target
 from tyremjc.sim.tyre_file import TyreFile
 from tyremjc.theory.tir import TirFile
-from tyremjc.theory.tir import TirKeyError
 
 __all__ = [
     "EI_BOUNDS",
@@ -86,16 +85,9 @@ EI_FIRST_SLOPE = 0.08
 _MODES = {"freq_lat_hz": "lateral_sidewall_stiffness", "freq_yaw_hz": "twist_sidewall_stiffness"}
 
 
-def _optional(tir: TirFile, name: str) -> float | None:
-    try:
-        return float(getattr(tir, name))
-    except TirKeyError:
-        return None
-
-
 def _modes(tir: TirFile) -> tuple[float | None, float | None]:
     """(FREQ_LAT, FREQ_YAW) of the file [Hz], None where missing."""
-    return _optional(tir, "freq_lat_hz"), _optional(tir, "freq_yaw_hz")
+    return tir.optional("freq_lat_hz"), tir.optional("freq_yaw_hz")
 
 
 def lateral_lever(tir: TirFile, *, bending: bool = True) -> str:
@@ -105,7 +97,7 @@ def lateral_lever(tir: TirFile, *, bending: bool = True) -> str:
         tir: The property file.
         bending: Whether EI_y may be fitted (``--keep-bending``: False).
     """
-    if _optional(tir, "lateral_stiffness_n_per_m") is None:
+    if tir.optional("lateral_stiffness_n_per_m") is None:
         return ""
     if any(f is not None for f in _modes(tir)):
         return "EI_y" if bending else ""
@@ -114,7 +106,7 @@ def lateral_lever(tir: TirFile, *, bending: bool = True) -> str:
 
 def lateral_plan(tir: TirFile, *, bending: bool = True) -> str:
     """Why LATERAL_STIFFNESS is not fitted on the plate, or "" when it is."""
-    if _optional(tir, "lateral_stiffness_n_per_m") is None:
+    if tir.optional("lateral_stiffness_n_per_m") is None:
         return "not in the file (needs [STRUCTURAL] LATERAL_STIFFNESS)"
     if lateral_lever(tir, bending=bending):
         return ""

@@ -240,6 +240,13 @@ class TirFile:
         note = f" (the file has no {', '.join(f'[{s}]' for s in missing)})" if missing else ""
         raise TirKeyError(f"{self.source}: {name} needs {where}{note}.")
 
+    def optional(self, name: str) -> float | None:
+        """A typed accessor's value by its name (e.g. ``"freq_lat_hz"``), None if missing."""
+        try:
+            return float(getattr(self, name))
+        except TirKeyError:
+            return None
+
     # ---------------------------------------------------------------- typed accessors
     @property
     def unloaded_radius_m(self) -> float:
