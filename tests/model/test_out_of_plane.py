@@ -242,7 +242,6 @@ def test_the_automatic_step_holds_a_stiff_twist_under_the_tread():
     is the half step's to 1.5e-4 (measured 5.8e-5); without it (the step 2.387e-4 s) the
     plate read 142.7 against 156.4 kN/m, its F_z ringing at 17 N RMS (4 N at rest)."""
     from tests.theory.test_tir import SYNTHETIC_62
-    from tyremjc.model import out_of_plane
     from tyremjc.model import spectrum
     from tyremjc.sim import cornering
     from tyremjc.sim import tir_compare
@@ -258,7 +257,7 @@ def test_the_automatic_step_holds_a_stiff_twist_under_the_tread():
     auto = spectrum.timestep(params, options.tyre)
     # The tread's twist stiffness per length, by hand: k_r mean(eta^2), rows at -b/3, 0, b/3.
     eta = params.width / 3
-    twist = out_of_plane.tread_stiffness_per_length(params, options.tyre)["twist"]
+    twist = options.tyre.tread.explicit_stiffness(params.width)["twist"]
     assert twist == pytest.approx(options.tyre.tread.brush_radial_stiffness * 2 * eta**2 / 3)
     assert auto < 2.3e-4
     c_y = cornering.plate_lateral_stiffness(params, options)

@@ -12,12 +12,14 @@ import dataclasses
 import math
 
 import mujoco
+import numpy as np
 
 from tyremjc import dofs
 from tyremjc._enums import ChoiceEnum
 from tyremjc.model.formulation import Formulation
 from tyremjc.model.formulation import parse_formulation
 from tyremjc.model.scene import Scene
+from tyremjc.params import TyreParams
 from tyremjc.theory import elements
 from tyremjc.theory.elements import Belt
 from tyremjc.theory.sidewall import SidewallGeometry
@@ -229,6 +231,39 @@ class TreadParams:
         """Bristle stiffness across the road per belt length [N/m^2] (default: tangential)."""
         k = self.brush_lateral_stiffness
         return self.brush_tangential_stiffness if k is None else k
+
+    def row_offsets(self, belt_width: float) -> np.ndarray:
+        """Lateral offsets eta_r of the rows across the tread width, (rows,) [m].
+
+        Row r at b_t ((r + 1/2) / rows - 1/2), b_t the ``tread_width`` (None: ``belt_width``).
+        """
+        width = belt_width if self.tread_width is None else self.tread_width
+        rows = self.brush_rows
+        return width * ((np.arange(rows) + 0.5) / rows - 0.5)
+
+    def explicit_stiffness(self, belt_width: float) -> dict[str, float]:
+        """The brush tread's stiffness on a node in the patch, per belt length, by freedom.
+
+        Keyed by the sidewall foundation it acts beside (:attr:`tyremjc.dofs.Freedom.
+        foundation`): ``radial`` k_r [N/m^2], ``lateral`` the bristles across k_y [N/m^2],
+        ``twist`` the rows' radial springs about the centreline, k_r mean(eta_r^2) [N m/rad
+        per m] (each row carries a belt length ds / rows). The tread's forces are computed
+        before each step, so the automatic step's bounds add this to the sidewall's.
+        """
+        eta = self.row_offsets(belt_width)
+        return {
+            "radial": float(self.brush_radial_stiffness),
+            "lateral": float(self.lateral_stiffness),
+            "twist": float(self.brush_radial_stiffness * np.mean(eta * eta)),
+        }
+
+    def node_stiffness(
+        self, params: TyreParams, m: int, freedoms: list[dofs.Freedom] | tuple[dofs.Freedom, ...]
+    ) -> np.ndarray:
+        """:meth:`explicit_stiffness` times the node spacing on each freedom, 0 where none [SI]."""
+        per_length = self.explicit_stiffness(params.width)
+        ds = elements.node_spacing(params, m)
+        return np.array([per_length.get(f.foundation or "", 0.0) * ds for f in freedoms])
 
     @property
     def lateral_damping(self) -> float:

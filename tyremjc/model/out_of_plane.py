@@ -56,7 +56,6 @@ __all__ = [
     "sms_rows",
     "sms_stable_timestep",
     "tendon_pieces",
-    "tread_stiffness_per_length",
 ]
 
 
@@ -282,47 +281,25 @@ def sms_matrices(
     return k, mm
 
 
-def tread_stiffness_per_length(params: TyreParams, config: TyreModelConfig) -> dict[str, float]:
-    """The two-direction brush tread's explicit stiffness on a node in the patch, per length.
-
-    ``lateral``: the bristles across, k_y [N/m^2]; ``twist``: the rows' radial springs about
-    the centreline, k_r mean(eta_r^2) [N m/rad per m] (:mod:`tyremjc.sim.tread3d`: each of
-    the ``brush_rows`` rows at eta_r carries a belt length ds / rows). The tread's forces are
-    explicit (computed before each step), so this stiffness adds to the sidewall's in the
-    step's limit.
-    """
-    tread = config.tread
-    width = params.width if tread.tread_width is None else tread.tread_width
-    rows = tread.brush_rows
-    eta = width * ((np.arange(rows) + 0.5) / rows - 0.5)
-    lateral = tread.brush_lateral_stiffness or tread.brush_tangential_stiffness
-    return {
-        "lateral": float(lateral),
-        "twist": float(tread.brush_radial_stiffness * np.mean(eta * eta)),
-    }
-
-
 def sms_stable_timestep(params: TyreParams, config: TyreModelConfig, omega_c: float) -> float:
     """Explicit-Euler stable step of the out-of-plane belt with the ``sms`` rows [s].
 
     2 / omega_max (sqrt(1 + zeta^2) - zeta), zeta = beta omega_max / 2 (the torsion and
     slope tendons' explicit damping), omega_max of the lumped twin with the rows and, on
     every node (a bound: only the patch's carry it), the brush tread's explicit lateral and
-    twist stiffness (:func:`tread_stiffness_per_length`). Without the tread's, a twist
-    stiffened to 3.45e5 N m/rad per m (1.06 kHz on its own) gave a step at which the loaded
-    plate's lateral stiffness came out 9 % low with its F_z ringing (17 N RMS against 4 N
-    at half the step; docs/calibration.md).
+    twist stiffness (:meth:`tyremjc.model.config.TreadParams.node_stiffness`). Without the
+    tread's, a twist stiffened to 3.45e5 N m/rad per m (1.06 kHz on its own) gave a step at
+    which the loaded plate's lateral stiffness came out 9 % low with its F_z ringing (17 N
+    RMS against 4 N at half the step; docs/calibration.md).
     """
     k, mm = sms_matrices(params, config, omega_c)
     node = config.node_dofs
     out = [node.freedoms[j] for j in node.indices(in_plane=False)]
-    ds = elements.node_spacing(params, config.m)
     if not config.foundation:
+        ds = elements.node_spacing(params, config.m)
         found = np.array([elements.foundation_per_length(params, f) for f in out]) * ds
         k = k - np.diag(np.tile(found, config.m))
-    tread = tread_stiffness_per_length(params, config)
-    extra = np.array([tread.get(f.foundation or "", 0.0) for f in out]) * ds
-    k = k + np.diag(np.tile(extra, config.m))
+    k = k + np.diag(np.tile(config.tread.node_stiffness(params, config.m, out), config.m))
     lam = scipy.linalg.eigvals(k, mm)
     omega = float(np.sqrt(np.abs(lam).max()))
     zeta = 0.5 * config.damping * omega

@@ -171,20 +171,15 @@ def sms_rows(
 def _tread_radial(params: TyreParams, config: TyreModelConfig) -> np.ndarray:
     """The brush tread's explicit radial stiffness on a node in the patch, (a,) [N/m].
 
-    k_r ds on the radial freedom (``brush_radial_stiffness``, :mod:`tyremjc.sim.tread`):
-    the tread's forces are computed before each step, so in the step's limit they add to
-    the sidewall's; on every node, a bound (only the patch's carry it). With the default
-    tread it does not limit the step (the accuracy cap does); at 5e8 N/m^2 (10 times the
-    default) on Table 1's tyre the stable step falls to 0.64 of that cap, and a roll at the
-    cap failed its power balance (-0.0125) where half the step rolled steadily.
+    k_r ds on the radial freedom (:meth:`~tyremjc.model.config.TreadParams.node_stiffness`
+    over the in-plane freedoms): the tread's forces are computed before each step, so in
+    the step's limit they add to the sidewall's; on every node, a bound (only the patch's
+    carry it). With the default tread it does not limit the step (the accuracy cap does);
+    at 5e8 N/m^2 (10 times the default) on Table 1's tyre the stable step falls to 0.64 of
+    that cap, and a roll at the cap failed its power balance (-0.0125) where half the step
+    rolled steadily.
     """
-    node = config.belt.node_dofs()
-    out = np.zeros(len(node.freedoms))
-    ds = elements.node_spacing(params, config.m)
-    for i, f in enumerate(node.freedoms):
-        if f.foundation == "radial":
-            out[i] = config.tread.brush_radial_stiffness * ds
-    return out
+    return config.tread.node_stiffness(params, config.m, config.belt.node_dofs().freedoms)
 
 
 def _bloch_parts(

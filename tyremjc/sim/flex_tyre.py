@@ -229,7 +229,6 @@ class FlexibleTyre:
         self._v = {k: int(joint(j).dofadr[0]) for k, j in self._joints()}
         # The rim's spin hinge points along -y: a forward roll is a negative hinge speed.
         self._spin_sign = float(self.model.jnt_axis[joint(names.RIM_SPIN_JOINT).id][1])
-        self._x0 = self.tread.rim_x  # [m]
         self._raw = np.zeros(tread3d_kernel.RESULT_SIZE)
         self._rim = self.model.body(names.RIM).id
         parents = self.model.body_parentid
@@ -307,7 +306,7 @@ class FlexibleTyre:
         self._rim_velocity[0], self._rim_velocity[2] = vx, rate
         self._spin_rate = qvel[self._v["spin"]]
         if not self.planar:
-            self.tread.yaw_centre = float(self._x0 + qpos[self._q["road"]])
+            self.tread.yaw_centre = self.tread.hub_x(qpos)
         forces = self.tread.forces(self.model, self.data, self.dt)
         self.data.qfrc_applied[:] = forces
         np.copyto(self._qvel, qvel)

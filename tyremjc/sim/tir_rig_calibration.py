@@ -257,7 +257,7 @@ def fit_cornering_stiffness(
         unit="N/rad",
         field="brush_lateral_stiffness",
         measure=measure_cornering_stiffness,
-        start=tyre.tread.brush_lateral_stiffness or tyre.tread.brush_tangential_stiffness,
+        start=tyre.tread.lateral_stiffness,
         how=f"cornering rig at FNOMIN, LONGVL: -(Fy(+{step:g} deg) - Fy(-{step:g} deg)) / "
         f"{2 * step:g} deg; the bristles along kept; fitted on request (--fit-cornering): the "
         "cornering stiffness is then not a prediction",

@@ -461,11 +461,6 @@ class BrushTread(ReferenceForces):
         }
 
     @property
-    def rim_x(self) -> float:
-        """The rim centre's road x with the rig's road slide at zero [m]."""
-        return self._x0
-
-    @property
     def last_x(self) -> np.ndarray:
         """Positions along the road of the samples evaluated at the last step, (m s,) [m].
 

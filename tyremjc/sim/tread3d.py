@@ -88,9 +88,7 @@ _PAR_X0, _PAR_COS, _PAR_SIN = 1, 13, 14
 
 def row_offsets(tread: TreadParams, params: TyreParams) -> np.ndarray:
     """Lateral offsets eta_r of the rows across the tread width, (rows,) [m]."""
-    width = params.width if tread.tread_width is None else tread.tread_width
-    rows = tread.brush_rows
-    return width * ((np.arange(rows) + 0.5) / rows - 0.5)
+    return tread.row_offsets(params.width)
 
 
 @dataclasses.dataclass
