@@ -99,3 +99,14 @@ def test_a_stiff_enough_belt_meets_both_modes(quick):
     values = model_values(fitted)
     assert values["freq_yaw_hz"] == pytest.approx(53.46, rel=1e-9)
     assert math.isclose(fitted.params.out_of_plane.lateral_bending_stiffness, ei)
+
+
+def test_the_default_bending_is_the_belts_whatever_the_file_holds(quick):
+    # Whatever EI_y the tyre file holds (a --rig calibration fits it), the fit's start and
+    # bounds and the sensitivity script's rows scale E d b^3 / 12 of its belt (DESIGN.md).
+    tyre = quick.tyre
+    p = tyre.model_params()
+    by_hand = p.elastic_modulus * p.thickness * p.width**3 / 12
+    fitted = dataclasses.replace(tyre, params=tyre.params.replace(lateral_bending_stiffness=1.0))
+    assert fitted.model_params().out_of_plane.lateral_bending_stiffness == 1.0
+    assert lat.default_bending(fitted) == pytest.approx(by_hand, rel=1e-14)

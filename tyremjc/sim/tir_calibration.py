@@ -477,6 +477,7 @@ def _targets(
     for name, goal in goals.items():
         section, key = parameters[name].split(".")
         obj = tyre.params.out_of_plane if section == "out_of_plane" else values[section]
+        on_bound = bound.get(parameters[name], False)
         out.append(
             Target(
                 name=name,
@@ -486,13 +487,9 @@ def _targets(
                 residual=model[name] / goal - 1.0,
                 parameter=parameters[name],
                 value=float(getattr(obj, key)),
-                on_bound=bound.get(parameters[name], False),
+                on_bound=on_bound,
                 method=_METHODS[name],
-                bound_reason=(
-                    bound_reason(tyre, parameters[name])
-                    if bound.get(parameters[name], False)
-                    else ""
-                ),
+                bound_reason=bound_reason(tyre, parameters[name]) if on_bound else "",
             )
         )
     return tuple(out)

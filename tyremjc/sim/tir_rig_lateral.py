@@ -63,6 +63,7 @@ __all__ = [
     "KW_BOUNDS",
     "KW_PARAMETER",
     "TWIST_SATURATION",
+    "default_bending",
     "fit_lateral_bending",
     "fit_lateral_stiffness",
     "lateral_lever",
@@ -173,6 +174,12 @@ def modes_at_bending(
     return fit_out_of_plane_modes(_with_params(tyre, lateral_bending_stiffness=ei_y), f_lat, f_yaw)
 
 
+def default_bending(tyre: TyreFile) -> float:
+    """The belt's default lateral bending stiffness E d b^3 / 12, whatever EI_y ``tyre`` holds."""
+    derived = _with_params(tyre, lateral_bending_stiffness=None)
+    return derived.model_params().out_of_plane.lateral_bending_stiffness
+
+
 def fit_lateral_bending(
     tyre: TyreFile, tir: TirFile, goal: float, *, m: int, tolerance: float = 0.01,
     progress: Callable[[str], None] | None = None,
@@ -184,8 +191,7 @@ def fit_lateral_bending(
         the fitted EI_y (for :func:`refitted_modes`).
     """
     f_lat, f_yaw = _modes(tir)
-    derived = _with_params(tyre, lateral_bending_stiffness=None)  # E d b^3 / 12
-    default = derived.model_params().out_of_plane.lateral_bending_stiffness
+    default = default_bending(tyre)
     bounds = (EI_BOUNDS[0] * default, EI_BOUNDS[1] * default)
 
     def measure(ei_y: float) -> float:
@@ -216,14 +222,17 @@ def refitted_modes(
     for t in targets:
         if t.name in _MODES:
             field = _MODES[t.name]
-            saturated = field == "twist_sidewall_stiffness" and flags.get(field, False)
+            on_bound = flags.get(field, False)
+            value = float(getattr(tyre.params.out_of_plane, field))
+            low = OUT_OF_PLANE_BOUNDS["twist_sidewall_stiffness"][0]
+            saturated = on_bound and field == "twist_sidewall_stiffness" and value > low
             t = dataclasses.replace(
                 t,
                 model=model[t.name],
                 residual=model[t.name] / t.tir - 1.0,
-                value=float(getattr(tyre.params.out_of_plane, field)),
-                on_bound=flags.get(field, False),
-                bound_reason=(bound_reason(tyre, t.parameter) if flags.get(field, False) else ""),
+                value=value,
+                on_bound=on_bound,
+                bound_reason=bound_reason(tyre, t.parameter) if on_bound else "",
                 method=t.method
                 + "; fitted again at the rig's EI_y (LATERAL_STIFFNESS)"
                 + (
