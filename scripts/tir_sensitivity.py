@@ -54,6 +54,7 @@ from tyremjc.sim import stiffness
 from tyremjc.sim import tir_calibration
 from tyremjc.sim import tir_compare
 from tyremjc.sim import tir_rig_calibration
+from tyremjc.sim import tir_rig_lateral
 from tyremjc.sim.tyre_file import TyreFile
 from tyremjc.sim.tyre_file import load_tyre_file
 from tyremjc.theory.tir import TirFile
@@ -89,17 +90,26 @@ def _string_row(tyre: TyreFile, ls: float, what: str) -> dict:
     }
 
 
+def freq_long_string_length(tyre: TyreFile, tir: TirFile) -> float:
+    """The string length at which the ring's n = 1 translation is the file's FREQ_LONG [m].
+
+    Raises:
+        ValueError: No string the sidewall allows (shorter than the calibrated one) meets it.
+    """
+    goal = float(tir.freq_long_hz)
+    low = 1.0001 * tyre.sidewall_geometry().deflated_distance
+    return scipy.optimize.brentq(
+        lambda x: tir_compare.freq_long_hz(_with_string(tyre, x)) - goal,
+        1.1 * low, tyre.sidewall.string_length,
+    )  # fmt: skip
+
+
 def strings(tyre: TyreFile, tir: TirFile, *, m: int, soft_tread: float) -> list[dict]:
     """The ``strings`` table (the module docstring)."""
     rows = [_string_row(tyre, tyre.sidewall.string_length, "the calibration")]
     rows += [_string_row(tyre, ls, "") for ls in STRING_LENGTHS_M]
-    goal = float(tir.freq_long_hz)
-    low = 1.0001 * tyre.sidewall_geometry().deflated_distance
-    high = tyre.sidewall.string_length
     try:
-        ls = scipy.optimize.brentq(
-            lambda x: tir_compare.freq_long_hz(_with_string(tyre, x)) - goal, 1.1 * low, high
-        )
+        ls = freq_long_string_length(tyre, tir)
         rows.append(_string_row(tyre, ls, "FREQ_LONG met on the ring"))
     except ValueError as e:  # no sign change inside the lengths the sidewall allows
         print(f"no string length meets FREQ_LONG on the ring: {e}", file=sys.stderr)
@@ -153,25 +163,19 @@ def file_deflection_m(tir: TirFile) -> float:
 
 def residual(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: float) -> list[dict]:
     """The ``residual`` table (the module docstring)."""
-    goal = float(tir.freq_long_hz)
-    low = 1.0001 * tyre.sidewall_geometry().deflated_distance
-    ls = scipy.optimize.brentq(
-        lambda x: tir_compare.freq_long_hz(_with_string(tyre, x)) - goal,
-        1.1 * low, tyre.sidewall.string_length,
-    )  # fmt: skip
+    ls = freq_long_string_length(tyre, tir)
     base, _ = tir_calibration.fit_out_of_plane_modes(
         _with_string(tyre, ls), tir.freq_lat_hz, tir.freq_yaw_hz
     )
-    options = tir_compare.rig_options(base, tir, m=m)
     rows = []
     for k in RESIDUAL_TREADS:
         trial = dataclasses.replace(
             base, tread=dataclasses.replace(base.tread, brush_radial_stiffness=k)
         )
+        options = tir_compare.rig_options(trial, tir, m=m)
         k_z, descent = stiffness.plate_vertical_brush(
-            trial.model_params(), load=options.load, tyre=tir_compare.rig_options(
-                trial, tir, m=m).tyre
-        )  # fmt: skip
+            trial.model_params(), load=options.load, tyre=options.tyre
+        )
         c_fa = tir_rig_calibration.measure_cornering_stiffness(
             trial, tir, m=m, duration=duration, window=window
         )
@@ -186,15 +190,9 @@ def residual(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: f
     return rows
 
 
-def default_bending(tyre: TyreFile) -> float:
-    """The belt's default lateral bending stiffness E d b^3 / 12 for this tyre [N m^2]."""
-    derived = dataclasses.replace(tyre, params=tyre.params.replace(lateral_bending_stiffness=None))
-    return derived.model_params().out_of_plane.lateral_bending_stiffness
-
-
 def bending(tyre: TyreFile, tir: TirFile, *, m: int, duration: float, window: float) -> list[dict]:
     """The ``bending`` table (the module docstring)."""
-    default = default_bending(tyre)
+    default = tir_rig_lateral.default_bending(tyre)
     rows = []
     for factor in EI_FACTORS:
         t0 = time.perf_counter()

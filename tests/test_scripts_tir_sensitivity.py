@@ -7,7 +7,6 @@ the arc-length relation, the FREQ_LONG row checked against the ring it was solve
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import pytest
@@ -46,7 +45,7 @@ def test_the_string_rows(load_script):
         assert values == sorted(values, reverse=True), key
     section = rows[-1]
     assert section["what"] == "the section's arc" and section["string_length_m"] == ls
-    # Measured (TNO's file, the same values): 377.2 and 346.7 kN/m; a softer radial tread
+    # Measured (TNO's file, the same values): 377.2 and 346.8 kN/m; a softer radial tread
     # lowers the loaded plate, and both stay above the file's VERTICAL_STIFFNESS.
     k_z, soft = section["vertical_plate_n_per_m"], section["vertical_plate_soft_tread_n_per_m"]
     assert tir.vertical_stiffness_n_per_m < soft < k_z
@@ -78,15 +77,3 @@ def test_the_files_deflection_at_fnomin(load_script):
     assert script.file_deflection_m(linear) == pytest.approx(
         linear.fnomin_n / linear.vertical_stiffness_n_per_m, rel=1e-14
     )
-
-
-def test_the_bending_rows_start_from_the_default_belt(load_script):
-    # Whatever EI_y the tyre file holds (a --rig calibration fits it), the rows scale
-    # E d b^3 / 12 of its belt (DESIGN.md).
-    script = load_script("tir_sensitivity")
-    tyre = tir_calibration.calibrate_from_tir(parse_tir(SYNTHETIC_62)).tyre
-    p = tyre.model_params()
-    by_hand = p.elastic_modulus * p.thickness * p.width**3 / 12
-    fitted = dataclasses.replace(tyre, params=tyre.params.replace(lateral_bending_stiffness=1.0))
-    assert fitted.model_params().out_of_plane.lateral_bending_stiffness == 1.0
-    assert script.default_bending(fitted) == pytest.approx(by_hand, rel=1e-14)
